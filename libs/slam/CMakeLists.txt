@@ -1,0 +1,3 @@
+slamnav_add_library(slam
+  SOURCES src/TrajectoryAssembler.cpp
+  PUBLIC_DEPS slamnav::common)
