@@ -1,3 +1,3 @@
 slamnav_add_library(slam
-  SOURCES src/TrajectoryAssembler.cpp
-  PUBLIC_DEPS slamnav::common)
+  SOURCES src/TrajectoryAssembler.cpp src/LoopCandidates.cpp
+  PUBLIC_DEPS slamnav::common slamnav::config)
