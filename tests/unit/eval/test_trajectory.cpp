@@ -1,0 +1,72 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "slamnav/common/Error.h"
+#include "slamnav/eval/TumFile.h"
+
+using namespace slamnav;
+using common::Pose2;
+
+namespace {
+std::string errorOf(const std::string& text) {
+  try {
+    eval::parseTum(text, "x.tum");
+  } catch (const common::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(Tum, RoundTripKeepsMicrosecondStampsAndPoses) {
+  eval::Trajectory t;
+  t.appendPlanar(1234567.123456, Pose2(1.5, -2.25, 3.0));
+  t.appendPlanar(1234567.123457, Pose2(-7.0, 0.125, -3.1));
+  const auto path = (std::filesystem::temp_directory_path() / "slamnav_eval_roundtrip.tum").string();
+  eval::writeTum(path, t);
+  const auto back = eval::readTum(path);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_NEAR(back[0].stamp_s, 1234567.123456, 1e-7);
+  EXPECT_NEAR(back[1].stamp_s, 1234567.123457, 1e-7);
+  EXPECT_NEAR(back[1].planar().x, -7.0, 1e-9);
+  EXPECT_NEAR(back[1].planar().yaw, -3.1, 1e-8);
+  EXPECT_NEAR(back[0].planar().yaw, 3.0, 1e-8);
+  std::filesystem::remove(path);
+}
+
+TEST(Tum, ErrorsNameFileAndLine) {
+  EXPECT_NE(errorOf("# c\n1 0 0 0 0 0 0 1\n2 0 0 0 0 0 1\n").find("x.tum: line 3: expected 8 numbers"),
+            std::string::npos);
+  EXPECT_NE(errorOf("1 0 0 0 0 0 0 1\n2 0 zero 0 0 0 0 1\n").find("line 2: 'zero' is not a finite number"),
+            std::string::npos);
+  EXPECT_NE(errorOf("1 0 0 0 0 0 0 1\n1 0 0 0 0 0 0 1\n").find("line 2: stamp"), std::string::npos);
+  EXPECT_NE(errorOf("1 0 0 0 0 0 0 2\n").find("line 1: quaternion norm"), std::string::npos);
+  EXPECT_NE(errorOf("1 0 0 0 0 0 0 nan\n").find("not a finite number"), std::string::npos);
+  try {
+    eval::readTum("/nonexistent/dir/a.tum");
+    FAIL();
+  } catch (const common::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/a.tum"), std::string::npos);
+  }
+}
+
+TEST(Trajectory, LooksUpExactNearestAndInterpolated) {
+  eval::Trajectory t;
+  t.appendPlanar(10.0, Pose2(0, 0, 3.0));
+  t.appendPlanar(11.0, Pose2(2, 0, -3.0));  // shortest arc crosses +-pi
+  t.appendPlanar(20.0, Pose2(5, 5, 0));
+  EXPECT_EQ(t.nearest(10.4, 0.5).value(), 0u);
+  EXPECT_EQ(t.nearest(10.6, 0.5).value(), 1u);
+  EXPECT_FALSE(t.nearest(15.0, 0.5).has_value());
+  const eval::LookupTolerance tol{1e-4, 2.0};
+  const auto mid = t.planarAt(10.5, tol);
+  ASSERT_TRUE(mid);
+  EXPECT_NEAR(mid->x, 1.0, 1e-12);
+  EXPECT_NEAR(std::abs(mid->yaw), M_PI, 1e-9);
+  EXPECT_FALSE(t.planarAt(15.0, tol));  // 9 s gap
+  EXPECT_FALSE(t.planarAt(9.0, tol));   // before the start
+  EXPECT_TRUE(t.planarAt(20.00005, tol));  // exact within tolerance
+  EXPECT_NEAR(t.planarLength(), 2.0 + std::hypot(3.0, 5.0), 1e-12);
+}
