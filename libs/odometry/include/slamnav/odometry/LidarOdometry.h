@@ -1,0 +1,96 @@
+// 2D lidar odometry: scan-to-local-map registration in the odom frame, in the
+// manner of KISS-ICP (predict, adaptive pairing distance, register, update map),
+// with the wheel-odometry increment as the prior when present and a constant-
+// velocity model otherwise. Directions the scan cannot constrain (corridors)
+// keep the prior. INI section [odometry]; the matcher comes from [matcher].
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "slamnav/odometry/AdaptiveThreshold.h"
+#include "slamnav/odometry/KeyframeSelector.h"
+#include "slamnav/odometry/LocalMap.h"
+#include "slamnav/odometry/ScanMatcher.h"
+
+namespace slamnav::odometry {
+
+struct OdometryParams {
+  double initial_threshold_m = 1.0;  ///< pairing distance before any statistics
+  double min_threshold_m = 0.15;
+  double max_threshold_m = 2.0;
+  double threshold_range_m = 10.0;   ///< lever arm of yaw errors in the adaptive threshold
+  double min_motion_m = 0.02;        ///< motions below this do not feed the threshold
+  int local_map_max_scans = 20;
+  double local_map_radius_m = 25.0;
+  double local_map_voxel_m = 0.05;
+  double normal_radius_m = 0.3;
+  double map_update_distance_m = 0.2;  ///< insert the scan into the local map after this motion
+  double map_update_angle_deg = 5.0;   ///< ... or this turn
+  bool use_wheel_prior = true;         ///< false: ignore wheel increments, constant velocity
+
+  template <class V>
+  void visit(V& v) {
+    v.field("initial_threshold_m", initial_threshold_m, "first pairing distance", config::positive());
+    v.field("min_threshold_m", min_threshold_m, "pairing distance floor", config::positive());
+    v.field("max_threshold_m", max_threshold_m, "pairing distance ceiling", config::positive());
+    v.field("threshold_range_m", threshold_range_m, "yaw lever arm of the threshold", config::positive());
+    v.field("min_motion_m", min_motion_m, "smaller motions do not adapt the threshold", config::nonNegative());
+    v.field("local_map_max_scans", local_map_max_scans, "scans kept in the local map", config::between(1, 1000));
+    v.field("local_map_radius_m", local_map_radius_m, "local map radius", config::positive());
+    v.field("local_map_voxel_m", local_map_voxel_m, "local map voxel", config::positive());
+    v.field("normal_radius_m", normal_radius_m, "neighbourhood of a map normal", config::positive());
+    v.field("map_update_distance_m", map_update_distance_m, "map insertion distance", config::nonNegative());
+    v.field("map_update_angle_deg", map_update_angle_deg, "map insertion angle", config::nonNegative());
+    v.field("use_wheel_prior", use_wheel_prior, "use wheel increments as the prior");
+  }
+  void validate() const {
+    if (max_threshold_m < min_threshold_m) throw config::InvalidParam("max_threshold_m", "must be >= min_threshold_m");
+  }
+};
+
+enum class PredictionSource { None, Wheel, ConstantVelocity };
+
+struct OdometryResult {
+  common::Pose2 T_odom_base;            ///< registered (or predicted, when matching failed)
+  common::Pose2 T_odom_base_predicted;  ///< the prior
+  PredictionSource prediction = PredictionSource::None;
+  MatchResult match;        ///< of this frame against the local map
+  bool registered = false;  ///< the matcher succeeded and its pose was used
+  bool map_updated = false;
+  double pairing_distance_m = 0.0;
+};
+
+class LidarOdometry {
+ public:
+  LidarOdometry(const OdometryParams& params, const MatcherParams& matcher);
+
+  /// One scan (preprocessed points in the base frame) at stamp_s; `wheel_T_prev_curr`
+  /// is the wheel-odometry increment since the previous scan, when available.
+  OdometryResult registerFrame(const Points2& points_base, double stamp_s,
+                               const std::optional<common::Pose2>& wheel_T_prev_curr = std::nullopt);
+
+  const common::Pose2& pose() const { return T_odom_base_; }
+  const LocalMap& localMap() const { return local_map_; }
+
+ private:
+  struct Prediction {
+    common::Pose2 T_odom_base;
+    PredictionSource source;
+  };
+  Prediction predict(double stamp_s, const std::optional<common::Pose2>& wheel_T_prev_curr) const;
+  void advance(const common::Pose2& T_new, double stamp_s);
+
+  OdometryParams params_;
+  std::unique_ptr<ScanMatcher> matcher_;
+  AdaptiveThreshold threshold_;
+  KeyframeSelector map_updates_;
+  LocalMap local_map_;
+  common::Pose2 T_odom_base_;
+  common::Pose2 last_delta_;  ///< previous frame-to-frame motion (constant-velocity model)
+  double last_dt_s_ = 0.0;
+  std::optional<double> last_stamp_s_;
+};
+
+}  // namespace slamnav::odometry

@@ -1,0 +1,41 @@
+// Bounded local map in the odom frame: the most recent inserted scans within a
+// radius of the robot, merged and voxel-decimated (oldest points kept, which
+// anchors the map as in KISS-ICP), with its MatchTarget rebuilt on insertion.
+#pragma once
+
+#include <deque>
+#include <memory>
+
+#include "slamnav/odometry/MatchTarget.h"
+
+namespace slamnav::odometry {
+
+struct LocalMapLimits {
+  int max_scans = 20;
+  double radius_m = 25.0;
+  double voxel_m = 0.05;
+  double normal_radius_m = 0.3;
+};
+
+class LocalMap {
+ public:
+  explicit LocalMap(const LocalMapLimits& limits) : limits_(limits) {}
+
+  /// Add a scan (points in the base frame, robot at T_odom_base) and rebuild the target.
+  void insert(const Points2& points_base, const common::Pose2& T_odom_base);
+  bool empty() const { return scans_.empty(); }
+  std::size_t scanCount() const { return scans_.size(); }
+  /// Merged points in the odom frame, as matched against (nullptr when empty).
+  const MatchTarget* target() const { return target_.get(); }
+
+ private:
+  struct Scan {
+    common::Pose2 T_odom_base;
+    Points2 points_odom;
+  };
+  LocalMapLimits limits_;
+  std::deque<Scan> scans_;
+  std::shared_ptr<const MatchTarget> target_;
+};
+
+}  // namespace slamnav::odometry

@@ -1,0 +1,52 @@
+// The reference side of a scan match: a point set (a local map or a submap
+// around a loop candidate) with a k-d tree, per-point normals and, on demand,
+// NDT grids. Built once, matched against many times (thread-safe for reads).
+#pragma once
+
+#include <Eigen/Core>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+
+#include "slamnav/odometry/NdtGrid.h"
+#include "slamnav/odometry/Scan.h"
+
+namespace slamnav::odometry {
+
+struct Neighbour {
+  std::size_t index = 0;
+  double distance2 = 0.0;  ///< squared distance, m^2
+};
+
+class MatchTarget {
+ public:
+  /// Normals come from the PCA of the `normal_neighbours` nearest points within
+  /// `normal_radius_m`; a point whose neighbourhood is not line-like gets none.
+  explicit MatchTarget(Points2 points, double normal_radius_m = 0.5, int normal_neighbours = 8);
+  ~MatchTarget();
+  MatchTarget(const MatchTarget&) = delete;
+  MatchTarget& operator=(const MatchTarget&) = delete;
+
+  const Points2& points() const { return points_; }
+  std::size_t size() const { return points_.size(); }
+  bool empty() const { return points_.empty(); }
+  /// Unit normal of point i (zero vector when it has none).
+  const Eigen::Vector2d& normal(std::size_t i) const { return normals_[i]; }
+  bool hasNormal(std::size_t i) const { return normals_[i].squaredNorm() > 0.5; }
+
+  /// Nearest target point within max_distance_m.
+  std::optional<Neighbour> nearest(const Eigen::Vector2d& q, double max_distance_m) const;
+  /// The NDT grid of edge cell_m (built at the first request, then cached).
+  const NdtGrid& ndtGrid(double cell_m) const;
+
+ private:
+  struct Tree;
+  Points2 points_;
+  std::vector<Eigen::Vector2d> normals_;
+  std::unique_ptr<Tree> tree_;
+  mutable std::mutex ndt_mutex_;
+  mutable std::map<double, std::unique_ptr<NdtGrid>> ndt_grids_;
+};
+
+}  // namespace slamnav::odometry

@@ -1,0 +1,177 @@
+#include "GaussNewton.h"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "slamnav/odometry/RobustKernel.h"
+#include "slamnav/odometry/ScanMatcher.h"
+
+namespace slamnav::odometry::detail {
+
+Step solveStep(const LinearSystem& sys, double length_m, double eigen_ratio) {
+  const Eigen::Vector3d s(1.0, 1.0, 1.0 / std::max(length_m, 1e-3));
+  const Eigen::Matrix3d Hs = s.asDiagonal() * sys.H * s.asDiagonal();
+  const Eigen::Vector3d gs = s.asDiagonal() * sys.g;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(Hs);
+  const Eigen::Vector3d& lambda = es.eigenvalues();  // ascending
+  Step step;
+  Eigen::Vector3d ds = Eigen::Vector3d::Zero();
+  const double lmax = lambda(2);
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d v = es.eigenvectors().col(i);
+    if (lmax <= 0 || lambda(i) <= eigen_ratio * lmax || lambda(i) <= 1e-12 * (1 + lmax)) {
+      step.basis.col(step.degenerate_dims++) = v;
+      continue;
+    }
+    ds -= v * (v.dot(gs) / lambda(i));
+  }
+  step.delta = s.asDiagonal() * ds;
+  return step;
+}
+
+double rmsRadius(const Points2& pts) {
+  if (pts.empty()) return 1.0;
+  double s = 0;
+  for (const auto& p : pts) s += p.squaredNorm();
+  return std::sqrt(s / double(pts.size()));
+}
+
+LinearSystem icpSystem(const Points2& source, const MatchTarget& target, const common::Pose2& T,
+                       double max_dist_m, double kernel_scale_m, const MatcherParams& p, bool point_to_line) {
+  const RobustKernel kernel{kernelFromString(p.kernel), kernel_scale_m};
+  const Eigen::Matrix2d R = T.rotation();
+  const Eigen::Matrix2d Rt = R.transpose();
+  LinearSystem sys;
+  for (const auto& ps : source) {
+    const Eigen::Vector2d pw = T * ps;
+    const auto nb = target.nearest(pw, max_dist_m);
+    if (!nb) continue;
+    const Eigen::Vector2d& q = target.points()[nb->index];
+    Eigen::Matrix<double, 2, 3> J;  // body-frame residual Jacobian of r_b = R^T (T p - q)
+    J.leftCols<2>().setIdentity();
+    J.col(2) = perp(ps);
+    const Eigen::Vector2d rb = Rt * (pw - q);
+    if (point_to_line && target.hasNormal(nb->index)) {
+      const Eigen::Vector2d n = Rt * target.normal(nb->index);
+      const Eigen::RowVector3d j = n.transpose() * J;
+      const double r = n.dot(rb);
+      const double w = kernel.weight(r);
+      sys.H += w * j.transpose() * j;
+      sys.g += w * j.transpose() * r;
+    } else {
+      const double w = kernel.weight(rb.norm());
+      sys.H += w * J.transpose() * J;
+      sys.g += w * J.transpose() * rb;
+    }
+    ++sys.pairs;
+  }
+  return sys;
+}
+
+common::Pose2 keepGuessAlong(const common::Pose2& guess, const common::Pose2& T, const Eigen::Matrix3d& basis,
+                             int dims, double length_m) {
+  const common::Pose2 d = common::between(guess, T);
+  const double L = std::max(length_m, 1e-3);  // same scaling as solveStep
+  Eigen::Vector3d ds(d.x, d.y, d.yaw * L);
+  for (int i = 0; i < dims; ++i) ds -= basis.col(i) * basis.col(i).dot(ds);
+  return guess * common::Pose2(ds.x(), ds.y(), ds.z() / L);
+}
+
+MatchResult finishMatch(const Points2& source, const MatchTarget& target, const common::Pose2& guess,
+                        const GnOutcome& gn, const MatcherParams& p) {
+  MatchResult r;
+  r.T_target_source = gn.T;
+  r.iterations = gn.iterations;
+  AlignmentQuality q = evaluateAlignment(source, target, gn.T, p);
+  if (q.degenerate_dims > 0) {
+    // Whatever moved the pose along an unobservable direction (NDT's cell
+    // aliasing in a corridor, say) is noise: keep the guess there.
+    r.T_target_source = keepGuessAlong(guess, gn.T, q.degenerate_basis, q.degenerate_dims, rmsRadius(source));
+    q = evaluateAlignment(source, target, r.T_target_source, p);
+  }
+  r.fitness_m = q.fitness_m;
+  r.overlap = q.overlap;
+  r.inliers = q.inliers;
+  r.information = q.information;
+  r.covariance = q.covariance;
+  r.degenerate_dims = q.degenerate_dims;
+  r.degenerate_basis = q.degenerate_basis;
+  const common::Pose2 d = common::between(guess, r.T_target_source);
+  if (gn.too_few_pairs)
+    r.status = MatchStatus::TooFewCorrespondences;
+  else if (std::hypot(d.x, d.y) > p.max_correction_m || std::abs(d.yaw) > p.max_correction_deg * M_PI / 180)
+    r.status = MatchStatus::Diverged;
+  else if (r.overlap < p.min_overlap)
+    r.status = MatchStatus::LowOverlap;
+  else if (r.fitness_m > p.max_fitness_m)
+    r.status = MatchStatus::PoorFitness;
+  else
+    r.status = gn.converged ? MatchStatus::Converged : MatchStatus::MaxIterations;
+  return r;
+}
+
+}  // namespace slamnav::odometry::detail
+
+namespace slamnav::odometry {
+
+AlignmentQuality evaluateAlignment(const Points2& source, const MatchTarget& target,
+                                   const common::Pose2& T_target_source, const MatcherParams& p) {
+  AlignmentQuality q;
+  if (source.empty() || target.empty()) return q;
+  MatcherParams plain = p;
+  plain.kernel = "none";
+  const detail::LinearSystem sys =
+      detail::icpSystem(source, target, T_target_source, p.inlier_distance_m, 1.0, plain, true);
+  // Residuals of the same pairs (point-to-line where a normal exists).
+  double sum2_line = 0, sum2_point = 0;
+  for (const auto& ps : source) {
+    const Eigen::Vector2d pw = T_target_source * ps;
+    const auto nb = target.nearest(pw, p.inlier_distance_m);
+    if (!nb) continue;
+    sum2_point += nb->distance2;
+    const Eigen::Vector2d d = pw - target.points()[nb->index];
+    sum2_line += target.hasNormal(nb->index) ? std::pow(target.normal(nb->index).dot(d), 2) : d.squaredNorm();
+  }
+  q.inliers = sys.pairs;
+  q.overlap = double(sys.pairs) / double(source.size());
+  if (sys.pairs == 0) return q;
+  q.fitness_m = std::sqrt(sum2_point / double(sys.pairs));
+  const double dof = std::max(1.0, double(sys.pairs) - 3.0);
+  const double sigma2 = std::max(sum2_line / dof, p.min_residual_sigma_m * p.min_residual_sigma_m);
+  q.information = sys.H / sigma2;
+  const detail::Step probe = detail::solveStep(sys, detail::rmsRadius(source), p.degeneracy_eigen_ratio);
+  q.degenerate_dims = probe.degenerate_dims;
+  q.degenerate_basis = probe.basis;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(q.information);
+  Eigen::Vector3d inv = Eigen::Vector3d::Zero();
+  for (int i = 0; i < 3; ++i)
+    if (es.eigenvalues()(i) > 1e-9 * std::max(1.0, es.eigenvalues()(2))) inv(i) = 1.0 / es.eigenvalues()(i);
+  q.covariance = es.eigenvectors() * inv.asDiagonal() * es.eigenvectors().transpose();
+  return q;
+}
+
+std::string toString(MatchStatus s) {
+  switch (s) {
+    case MatchStatus::Converged: return "converged";
+    case MatchStatus::MaxIterations: return "max_iterations";
+    case MatchStatus::TooFewPoints: return "too_few_points";
+    case MatchStatus::TooFewCorrespondences: return "too_few_correspondences";
+    case MatchStatus::Diverged: return "diverged";
+    case MatchStatus::LowOverlap: return "low_overlap";
+    case MatchStatus::PoorFitness: return "poor_fitness";
+    case MatchStatus::RotationWindowExceeded: return "rotation_window_exceeded";
+    case MatchStatus::NoCandidate: return "no_candidate";
+  }
+  return "?";
+}
+
+KernelType kernelFromString(const std::string& name) {
+  if (name == "none") return KernelType::None;
+  if (name == "huber") return KernelType::Huber;
+  if (name == "cauchy") return KernelType::Cauchy;
+  if (name == "geman_mcclure") return KernelType::GemanMcClure;
+  if (name == "tukey") return KernelType::Tukey;
+  throw std::invalid_argument("unknown robust kernel '" + name + "'");
+}
+
+}  // namespace slamnav::odometry

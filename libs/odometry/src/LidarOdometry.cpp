@@ -1,0 +1,74 @@
+#include "slamnav/odometry/LidarOdometry.h"
+
+#include <cmath>
+
+namespace slamnav::odometry {
+
+namespace {
+KeyframeParams mapUpdateRule(const OdometryParams& p) {
+  KeyframeParams k;
+  k.min_distance_m = p.map_update_distance_m;
+  k.min_angle_deg = p.map_update_angle_deg;
+  return k;
+}
+common::Pose2 scaled(const common::Pose2& d, double s) { return {s * d.x, s * d.y, s * d.yaw}; }
+}  // namespace
+
+LidarOdometry::LidarOdometry(const OdometryParams& params, const MatcherParams& matcher)
+    : params_(params),
+      matcher_(makeScanMatcher(matcher)),
+      threshold_(params.initial_threshold_m, params.min_threshold_m, params.max_threshold_m,
+                 params.threshold_range_m, params.min_motion_m),
+      map_updates_(mapUpdateRule(params)),
+      local_map_({params.local_map_max_scans, params.local_map_radius_m, params.local_map_voxel_m,
+                  params.normal_radius_m}) {}
+
+LidarOdometry::Prediction LidarOdometry::predict(double stamp_s,
+                                                 const std::optional<common::Pose2>& wheel_T_prev_curr) const {
+  if (!last_stamp_s_) return {T_odom_base_, PredictionSource::None};
+  if (wheel_T_prev_curr && params_.use_wheel_prior) return {T_odom_base_ * *wheel_T_prev_curr, PredictionSource::Wheel};
+  // Constant velocity: repeat the last motion, rescaled to this frame's interval.
+  const double dt = stamp_s - *last_stamp_s_;
+  const double s = (last_dt_s_ > 0 && dt > 0) ? std::min(dt / last_dt_s_, 3.0) : 1.0;
+  return {T_odom_base_ * scaled(last_delta_, s), PredictionSource::ConstantVelocity};
+}
+
+void LidarOdometry::advance(const common::Pose2& T_new, double stamp_s) {
+  if (last_stamp_s_) {
+    last_delta_ = common::between(T_odom_base_, T_new);
+    last_dt_s_ = stamp_s - *last_stamp_s_;
+  }
+  T_odom_base_ = T_new;
+  last_stamp_s_ = stamp_s;
+}
+
+OdometryResult LidarOdometry::registerFrame(const Points2& points_base, double stamp_s,
+                                            const std::optional<common::Pose2>& wheel_T_prev_curr) {
+  OdometryResult out;
+  // 1. Prior: wheel increment, else constant velocity.
+  const Prediction pred = predict(stamp_s, wheel_T_prev_curr);
+  out.T_odom_base_predicted = pred.T_odom_base;
+  out.prediction = pred.source;
+  out.T_odom_base = pred.T_odom_base;
+  // 2. Register against the local map within the adaptive pairing distance.
+  out.pairing_distance_m = threshold_.pairingDistance();
+  if (const MatchTarget* map = local_map_.target()) {
+    out.match = matcher_->match(points_base, *map, pred.T_odom_base, out.pairing_distance_m);
+    out.registered = out.match.success();
+    if (out.registered) out.T_odom_base = out.match.T_target_source;
+  }
+  // 3. Learn how wrong the prior was (only from registered frames).
+  if (out.registered) {
+    const common::Pose2 motion = common::between(T_odom_base_, out.T_odom_base);
+    threshold_.update(common::between(pred.T_odom_base, out.T_odom_base), std::hypot(motion.x, motion.y));
+  }
+  // 4. Motion model and local map.
+  advance(out.T_odom_base, stamp_s);
+  if (map_updates_.update(out.T_odom_base, stamp_s, 0.0) != KeyframeReason::None || local_map_.empty()) {
+    local_map_.insert(points_base, out.T_odom_base);
+    out.map_updated = true;
+  }
+  return out;
+}
+
+}  // namespace slamnav::odometry
