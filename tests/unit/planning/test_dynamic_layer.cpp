@@ -1,0 +1,114 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "GridFixtures.h"
+#include "slamnav/planning/DynamicLayer.h"
+#include "slamnav/planning/InflationLayer.h"
+
+using namespace slamnav::planning;
+using slamnav::common::Pose2;
+using fixtures::geometry;
+
+namespace {
+// 10 m x 10 m at 0.05 m, a static wall along x = 9 m.
+Costmap staticMap() {
+  OccupancyGrid grid(geometry(200, 200), 0);
+  for (int y = 0; y < 200; ++y) grid.at(180, y) = OccupancyGrid::kOccupied;
+  return buildStaticCostmap(grid, Footprint::circle(0.2), InflationParams{});
+}
+
+// A single-ray scan from (1, 5) along +x.
+LaserScan2 ray(double range_m, double stamp_s) {
+  LaserScan2 s;
+  s.T_map_laser = Pose2(1.0, 5.0, 0.0);
+  s.stamp_s = stamp_s;
+  s.range_max_m = 12.0;
+  s.ranges_m = {static_cast<float>(range_m)};
+  return s;
+}
+
+Eigen::Vector2i cellOf(const Costmap& cm, double x, double y) { return cm.geometry.worldToCell({x, y}); }
+}  // namespace
+
+TEST(DynamicLayer, MarksEchoAndAddsSeedCost) {
+  const Costmap base = staticMap();
+  DynamicLayerParams p;
+  DynamicLayer layer(base, p);
+  layer.addScan(ray(3.0, 0.0));  // echo at (4, 5)
+  const Eigen::Vector2i hit = cellOf(base, 4.0, 5.0);
+  EXPECT_TRUE(layer.isMarked(hit.x(), hit.y()));
+  const Costmap cm = layer.apply(base, 0.1);
+  EXPECT_EQ(cm.at(hit.x(), hit.y()), cost::kLethal);
+  EXPECT_EQ(cm.at(hit.x(), hit.y() + 3), cost::kInscribed);  // 0.15 m < 0.2 m inscribed
+  // 1 m away, free base: min(0 + 100 exp(-1/2), cap).
+  EXPECT_NEAR(cm.at(hit.x(), hit.y() + 20), 100 * std::exp(-0.5), 1.0);
+  EXPECT_NEAR(cm.at(hit.x(), hit.y() - 40), 100 * std::exp(-1.0), 1.0);
+  const double far_m = (cm.geometry.cellCenter({10, 10}) - Eigen::Vector2d(4.025, 5.025)).norm();
+  EXPECT_NEAR(cm.at(10, 10), 100 * std::exp(-far_m / 2), 1.0);
+}
+
+TEST(DynamicLayer, CostIsCappedAndLethalCellsKept) {
+  const Costmap base = staticMap();
+  DynamicLayerParams p;
+  p.cost_gain = 200;
+  p.cost_cap = 230;
+  DynamicLayer layer(base, p);
+  layer.addScan(ray(7.5, 0.0));  // echo at (8.5, 5), 0.5 m from the wall
+  const Costmap cm = layer.apply(base, 0.0);
+  const Eigen::Vector2i c = cellOf(base, 8.5, 5.3);
+  EXPECT_EQ(cm.at(c.x(), c.y()), 230);
+  EXPECT_EQ(cm.at(180, 100), cost::kLethal);
+}
+
+TEST(DynamicLayer, LaterRayThroughTheCellClearsIt) {
+  const Costmap base = staticMap();
+  DynamicLayer layer(base, DynamicLayerParams{});
+  layer.addScan(ray(3.0, 0.0));
+  ASSERT_EQ(layer.markCount(), 1u);
+  layer.addScan(ray(6.0, 0.2));  // the obstacle walked away: the ray passes through
+  const Eigen::Vector2i old_hit = cellOf(base, 4.0, 5.0);
+  EXPECT_FALSE(layer.isMarked(old_hit.x(), old_hit.y()));
+  // Only the new echo at (7, 5) remains, 3 m away.
+  EXPECT_NEAR(layer.apply(base, 0.2).at(old_hit.x(), old_hit.y()), 100 * std::exp(-1.5), 1.0);
+}
+
+TEST(DynamicLayer, MaxRangeRayClears) {
+  const Costmap base = staticMap();
+  DynamicLayer layer(base, DynamicLayerParams{});
+  layer.addScan(ray(3.0, 0.0));
+  layer.addScan(ray(std::numeric_limits<double>::infinity(), 0.1));  // no echo
+  EXPECT_EQ(layer.apply(base, 0.1).cells, base.cells);
+  layer.addScan(ray(3.0, 0.2));
+  layer.addScan(ray(12.0, 0.3));  // == range_max: no echo either
+  EXPECT_EQ(layer.apply(base, 0.3).cells, base.cells);
+}
+
+TEST(DynamicLayer, UnseenMarksDecay) {
+  const Costmap base = staticMap();
+  DynamicLayerParams p;
+  p.decay_time_s = 1.0;
+  DynamicLayer layer(base, p);
+  layer.addScan(ray(3.0, 10.0));
+  EXPECT_NE(layer.apply(base, 10.9).cells, base.cells);
+  EXPECT_EQ(layer.apply(base, 11.1).cells, base.cells);
+  EXPECT_EQ(layer.markCount(), 0u);
+}
+
+TEST(DynamicLayer, EchoesOnStaticObstaclesAreNotMarked) {
+  const Costmap base = staticMap();
+  DynamicLayer layer(base, DynamicLayerParams{});
+  layer.addScan(ray(8.02, 0.0));  // hits the wall at x = 9.0..9.05
+  EXPECT_EQ(layer.markCount(), 0u);
+  EXPECT_EQ(layer.apply(base, 0.0).cells, base.cells);
+}
+
+TEST(DynamicLayer, FarEchoesOnlyClear) {
+  const Costmap base = staticMap();
+  DynamicLayerParams p;
+  p.mark_max_range_m = 2.0;
+  DynamicLayer layer(base, p);
+  layer.addScan(ray(3.0, 0.0));
+  EXPECT_EQ(layer.markCount(), 0u);
+}
