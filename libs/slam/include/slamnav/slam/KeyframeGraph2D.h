@@ -1,0 +1,86 @@
+// The SLAM pose graph of 2D keyframes over our back end: one SE(2) node per
+// keyframe, odometry edges between consecutive keyframes, verified loop edges
+// under a robust kernel. The first keyframe anchors the gauge.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "slamnav/backend/Optimizer.h"
+#include "slamnav/backend/PoseGraph.h"
+#include "slamnav/common/Pose2.h"
+
+namespace slamnav::slam {
+
+/// Section [graph].
+struct GraphParams {
+  double odom_sigma_xy_m = 0.02;          ///< per keyframe edge, plus ...
+  double odom_sigma_xy_per_m = 0.02;      ///< ... this much per metre travelled
+  double odom_sigma_yaw_deg = 0.5;
+  double odom_sigma_yaw_per_m_deg = 0.5;
+  std::string odom_kernel = "none";
+  double odom_kernel_width = 3.0;
+  std::string loop_kernel = "dcs";        ///< robust kernel of loop-closure edges
+  double loop_kernel_width = 5.0;
+  double loop_information_scale = 0.1;    ///< matcher information is optimistic (correlated beams)
+  std::uint32_t optimize_every_loops = 1; ///< solve after this many new loop edges
+
+  template <class V>
+  void visit(V& v);
+  void validate() const;
+};
+
+class KeyframeGraph2D {
+ public:
+  explicit KeyframeGraph2D(const GraphParams& params);
+
+  /// Add keyframe `T_map_kf` (initial guess); returns its index.
+  std::size_t addKeyframe(const common::Pose2& T_map_kf);
+  /// Odometry edge between consecutive keyframes, sized by the travelled distance.
+  void addOdometry(std::size_t from, std::size_t to, const common::Pose2& T_from_to);
+  /// Loop edge with the matcher's information (scaled by loop_information_scale).
+  void addLoop(std::size_t from, std::size_t to, const common::Pose2& T_from_to,
+               const Eigen::Matrix3d& information);
+
+  /// Batch solve from the current estimate; keeps the result as the new estimate.
+  backend::OptimizeResult optimize(const backend::OptimizerParams& params);
+
+  std::size_t size() const { return poses_.size(); }
+  std::size_t loopCount() const { return loops_; }
+  const common::Pose2& pose(std::size_t k) const { return poses_.at(k); }
+  const std::vector<common::Pose2>& poses() const { return poses_; }
+  /// Per loop edge: the IRLS weight of its kernel at the current estimate (1 = fully trusted).
+  std::vector<double> loopWeights() const;
+  const backend::PoseGraph& graph() const { return graph_; }
+
+ private:
+  GraphParams params_;
+  backend::PoseGraph graph_;
+  std::vector<common::Pose2> poses_;
+  std::vector<std::size_t> loop_factors_;
+  std::size_t loops_ = 0;
+  std::shared_ptr<const backend::RobustKernel> odom_kernel_, loop_kernel_;
+};
+
+}  // namespace slamnav::slam
+
+#include "slamnav/config/Field.h"
+
+template <class V>
+void slamnav::slam::GraphParams::visit(V& v) {
+  v.field("odom_sigma_xy_m", odom_sigma_xy_m, "odometry edge: constant xy std", config::positive());
+  v.field("odom_sigma_xy_per_m", odom_sigma_xy_per_m, "odometry edge: xy std per metre", config::nonNegative());
+  v.field("odom_sigma_yaw_deg", odom_sigma_yaw_deg, "odometry edge: constant yaw std", config::positive());
+  v.field("odom_sigma_yaw_per_m_deg", odom_sigma_yaw_per_m_deg, "odometry edge: yaw std per metre",
+          config::nonNegative());
+  v.field("odom_kernel", odom_kernel, "robust kernel of odometry edges",
+          config::Choices{{"none", "huber", "cauchy", "dcs"}});
+  v.field("odom_kernel_width", odom_kernel_width, "its width", config::positive());
+  v.field("loop_kernel", loop_kernel, "robust kernel of loop edges", config::Choices{{"none", "huber", "cauchy", "dcs"}});
+  v.field("loop_kernel_width", loop_kernel_width, "its width", config::positive());
+  v.field("loop_information_scale", loop_information_scale, "scale of the matcher's information on loop edges",
+          config::positive());
+  v.field("optimize_every_loops", optimize_every_loops, "solve after this many new loop edges", config::between(1, 1000));
+}

@@ -1,0 +1,76 @@
+// Loop-closure verification: match the current keyframe's scan against a
+// submap of keyframes around the candidate, from several starts around the
+// current estimate, and accept only on fitness + overlap + consistency with
+// the drift the odometry can have accumulated since the candidate.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "slamnav/common/Pose2.h"
+#include "slamnav/odometry/ScanMatcher.h"
+
+namespace slamnav::slam {
+
+/// Section [loop_closure].
+struct LoopClosureParams {
+  bool enabled = true;
+  std::uint32_t submap_half_width = 6;   ///< keyframes on each side of the candidate
+  double submap_voxel_m = 0.05;
+  double min_overlap = 0.55;
+  double max_fitness_m = 0.07;
+  double max_correction_m = 0.5;          ///< allowed disagreement with the estimate ...
+  double max_correction_per_m = 0.05;     ///< ... growing with the path since the candidate
+  double max_correction_deg = 10.0;
+  double max_correction_per_m_deg = 0.5;
+  double search_xy_m = 0.5;               ///< multi-start offsets (0 = single start)
+  double search_yaw_deg = 6.0;
+  double max_correspondence_m = 0.6;
+
+  template <class V>
+  void visit(V& v);
+  void validate() const;
+};
+
+struct LoopDecision {
+  bool accepted = false;
+  std::string reason;              ///< "accepted" or why not
+  common::Pose2 T_cand_cur;        ///< matched relative pose
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
+  double fitness_m = 0, overlap = 0;
+  double correction_m = 0, correction_deg = 0;  ///< vs. the estimate before the match
+};
+
+/// Points of keyframes [center − w, center + w] in the frame of `center`.
+odometry::Points2 buildSubmap(const std::vector<odometry::Points2>& keyframe_points_base,
+                              const std::vector<common::Pose2>& T_map_kf, std::size_t center,
+                              std::size_t half_width, double voxel_m);
+
+/// Verify a loop between keyframe `cand` (its submap given) and the current keyframe.
+LoopDecision verifyLoop(const odometry::Points2& current_points_base, const odometry::MatchTarget& submap,
+                        const common::Pose2& T_map_cand, const common::Pose2& T_map_cur, double path_between_m,
+                        const odometry::ScanMatcher& matcher, const LoopClosureParams& params);
+
+}  // namespace slamnav::slam
+
+#include "slamnav/config/Field.h"
+
+template <class V>
+void slamnav::slam::LoopClosureParams::visit(V& v) {
+  v.field("enabled", enabled, "search and verify loop closures");
+  v.field("submap_half_width", submap_half_width, "keyframes on each side of the candidate in its submap",
+          config::between(0, 1000));
+  v.field("submap_voxel_m", submap_voxel_m, "voxel of the submap", config::positive());
+  v.field("min_overlap", min_overlap, "accept: inlier fraction at least", config::between(0, 1));
+  v.field("max_fitness_m", max_fitness_m, "accept: inlier RMS at most", config::positive());
+  v.field("max_correction_m", max_correction_m, "accept: translation change vs estimate (base)", config::positive());
+  v.field("max_correction_per_m", max_correction_per_m, "... plus this per metre of path", config::nonNegative());
+  v.field("max_correction_deg", max_correction_deg, "accept: rotation change vs estimate (base)", config::positive());
+  v.field("max_correction_per_m_deg", max_correction_per_m_deg, "... plus this per metre of path",
+          config::nonNegative());
+  v.field("search_xy_m", search_xy_m, "multi-start offset in x and y", config::nonNegative());
+  v.field("search_yaw_deg", search_yaw_deg, "multi-start offset in yaw", config::nonNegative());
+  v.field("max_correspondence_m", max_correspondence_m, "pairing distance of the verification match",
+          config::positive());
+}

@@ -1,0 +1,79 @@
+// The 2D lidar SLAM pipeline: scan-to-local-map odometry, keyframes, verified
+// loop closures in a robust pose graph, and a pose for every scan. Pure: scans
+// in, poses and logs out; the app does the reading and writing.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "slamnav/odometry/LidarOdometry.h"
+#include "slamnav/slam/KeyframeGraph2D.h"
+#include "slamnav/slam/Slam2DConfig.h"
+#include "slamnav/slam/TrajectoryAssembler.h"
+
+namespace slamnav::slam {
+
+struct LoopRecord {
+  std::size_t current = 0, candidate = 0;  ///< keyframe indices
+  double stamp_s = 0;                      ///< of the current keyframe
+  double distance_m = 0, gate_m = 0;
+  LoopDecision decision;
+  double final_weight = -1;  ///< robust-kernel weight after the final solve (-1: not in graph)
+};
+
+struct ScanOutcome {
+  bool keyframe = false;
+  bool registered = false;
+  std::size_t loops_accepted = 0;
+};
+
+struct Slam2DStats {
+  std::size_t scans = 0, keyframes = 0, registration_failures = 0;
+  std::size_t loop_candidates = 0, loops_accepted = 0, loops_rejected = 0, optimizations = 0;
+  double final_chi2 = 0;
+  std::string final_termination;
+};
+
+class Slam2D {
+ public:
+  explicit Slam2D(const Slam2DConfig& config);
+
+  /// One scan; `wheel_T_odom_base` is the wheel-odometry pose at the scan stamp, when known.
+  ScanOutcome addScan(const odometry::PolarScan& scan, const std::optional<common::Pose2>& wheel_T_odom_base);
+  /// Final batch solve over every keyframe and loop.
+  void finish();
+
+  std::vector<StampedPose2> trajectory() const;  ///< every scan, map frame
+  std::vector<StampedPose2> keyframes() const;
+  const std::vector<LoopRecord>& loops() const { return loops_; }
+  const KeyframeGraph2D& graph() const { return graph_; }
+  const std::vector<odometry::Points2>& keyframePoints() const { return kf_points_; }
+  /// Index (in input order) of the scan behind each keyframe.
+  const std::vector<std::size_t>& keyframeScans() const { return kf_scans_; }
+  const Slam2DStats& stats() const { return stats_; }
+
+ private:
+  void addKeyframe(const common::Pose2& T_odom_base, const odometry::Points2& points, double stamp_s);
+  std::size_t closeLoops(std::size_t k, double stamp_s);
+  void solve();
+
+  Slam2DConfig config_;
+  odometry::LidarOdometry odometry_;
+  odometry::KeyframeSelector keyframe_selector_;
+  std::unique_ptr<odometry::ScanMatcher> loop_matcher_;
+  KeyframeGraph2D graph_;
+  TrajectoryAssembler assembler_;
+  std::vector<odometry::Points2> kf_points_;
+  std::vector<common::Pose2> kf_odom_;
+  std::vector<double> kf_path_m_, kf_stamps_;
+  std::vector<std::size_t> kf_scans_;
+  std::vector<LoopRecord> loops_;
+  std::optional<common::Pose2> last_wheel_, last_pose_;
+  double last_stamp_s_ = 0, path_m_ = 0;
+  std::size_t pending_loops_ = 0;
+  Slam2DStats stats_;
+};
+
+}  // namespace slamnav::slam

@@ -1,0 +1,29 @@
+// Writes what `slamnav map` produces for a 2D run into its output folder, each
+// file atomically: trajectory.tum (every scan), keyframes.tum, graph.g2o,
+// loop_closures.csv and the maps (grid, ROS png+yaml, simplemap, 3D scene).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "slamnav/slam/Slam2D.h"
+
+namespace mrpt::obs {
+class CObservation2DRangeScan;
+}
+
+namespace slamnav::slam {
+
+struct Slam2DOutputFiles {
+  std::vector<std::string> written;  ///< file names, in writing order
+};
+
+/// `keyframe_scans[k]` is the observation behind keyframe k (for the maps).
+Slam2DOutputFiles writeSlam2DOutputs(const std::string& dir, const Slam2D& slam,
+                                     const std::vector<std::shared_ptr<mrpt::obs::CObservation2DRangeScan>>& keyframe_scans);
+
+/// loop_closures.csv text: every candidate with its scores and decision.
+std::string formatLoopClosures(const std::vector<LoopRecord>& loops);
+
+}  // namespace slamnav::slam

@@ -1,0 +1,118 @@
+#include "slamnav/slam/Slam2D.h"
+
+#include <cmath>
+
+#include "slamnav/odometry/MatchTarget.h"
+
+namespace slamnav::slam {
+
+using common::Pose2;
+using odometry::Points2;
+
+Slam2D::Slam2D(const Slam2DConfig& config)
+    : config_(config),
+      odometry_(config.odometry, config.matcher),
+      keyframe_selector_(config.keyframes),
+      loop_matcher_(odometry::makeScanMatcher(config.loop_matcher)),
+      graph_(config.graph) {}
+
+ScanOutcome Slam2D::addScan(const odometry::PolarScan& scan, const std::optional<Pose2>& wheel) {
+  ScanOutcome out;
+  // 1. Preprocess: valid beams, range limits, laser pose, decimation.
+  const Points2 points = odometry::preprocessScan(scan, config_.preprocess);
+  // 2. Odometry: scan-to-local-map, the wheel increment as prior.
+  std::optional<Pose2> increment;
+  if (wheel && last_wheel_) increment = common::between(*last_wheel_, *wheel);
+  if (wheel) last_wheel_ = wheel;
+  const odometry::OdometryResult odo = odometry_.registerFrame(points, scan.stamp_s, increment);
+  out.registered = odo.registered;
+  if (!odo.registered) ++stats_.registration_failures;
+  // 3. Keyframe decision (speed-adaptive distance needs the speed).
+  double speed = 0;
+  if (last_pose_) {
+    path_m_ += std::hypot(odo.T_odom_base.x - last_pose_->x, odo.T_odom_base.y - last_pose_->y);
+    const double dt = scan.stamp_s - last_stamp_s_;
+    if (dt > 0) speed = std::hypot(odo.T_odom_base.x - last_pose_->x, odo.T_odom_base.y - last_pose_->y) / dt;
+  }
+  last_pose_ = odo.T_odom_base;
+  last_stamp_s_ = scan.stamp_s;
+  out.keyframe = keyframe_selector_.update(odo.T_odom_base, scan.stamp_s, speed) != odometry::KeyframeReason::None;
+  assembler_.addScan(scan.stamp_s, odo.T_odom_base, out.keyframe);
+  // 4. Keyframe into the graph, then look for loops to it.
+  if (out.keyframe) {
+    kf_scans_.push_back(stats_.scans);
+    addKeyframe(odo.T_odom_base, points, scan.stamp_s);
+    if (config_.loop_closure.enabled) out.loops_accepted = closeLoops(graph_.size() - 1, scan.stamp_s);
+  }
+  ++stats_.scans;
+  return out;
+}
+
+void Slam2D::addKeyframe(const Pose2& T_odom_base, const Points2& points, double stamp_s) {
+  if (kf_odom_.empty()) {
+    graph_.addKeyframe(T_odom_base);
+  } else {
+    const std::size_t prev = kf_odom_.size() - 1;
+    const Pose2 T_prev_cur = common::between(kf_odom_.back(), T_odom_base);
+    graph_.addKeyframe(graph_.pose(prev) * T_prev_cur);
+    graph_.addOdometry(prev, prev + 1, T_prev_cur);
+  }
+  kf_odom_.push_back(T_odom_base);
+  kf_points_.push_back(points);
+  kf_path_m_.push_back(path_m_);
+  kf_stamps_.push_back(stamp_s);
+  ++stats_.keyframes;
+}
+
+std::size_t Slam2D::closeLoops(std::size_t k, double stamp_s) {
+  std::vector<KeyframeSummary> summaries(graph_.size());
+  for (std::size_t i = 0; i < graph_.size(); ++i) summaries[i] = {graph_.pose(i), kf_path_m_[i], {}};
+  std::size_t accepted = 0;
+  for (const LoopCandidate& c : findLoopCandidates(summaries, k, config_.loop_candidates)) {
+    ++stats_.loop_candidates;
+    const odometry::MatchTarget submap(buildSubmap(kf_points_, graph_.poses(), c.keyframe,
+                                                   config_.loop_closure.submap_half_width,
+                                                   config_.loop_closure.submap_voxel_m),
+                                       config_.odometry.normal_radius_m);
+    LoopRecord rec{k, c.keyframe, stamp_s, c.distance_m, c.gate_m, {}, -1};
+    rec.decision = verifyLoop(kf_points_[k], submap, graph_.pose(c.keyframe), graph_.pose(k),
+                              kf_path_m_[k] - kf_path_m_[c.keyframe], *loop_matcher_, config_.loop_closure);
+    if (rec.decision.accepted) {
+      graph_.addLoop(c.keyframe, k, rec.decision.T_cand_cur, rec.decision.information);
+      ++accepted;
+      ++stats_.loops_accepted;
+      ++pending_loops_;
+    } else {
+      ++stats_.loops_rejected;
+    }
+    loops_.push_back(rec);
+  }
+  if (pending_loops_ >= config_.graph.optimize_every_loops) solve();
+  return accepted;
+}
+
+void Slam2D::solve() {
+  const backend::OptimizeResult r = graph_.optimize(config_.optimizer);
+  ++stats_.optimizations;
+  stats_.final_chi2 = r.final_chi2;
+  stats_.final_termination = backend::terminationName(r.termination);
+  pending_loops_ = 0;
+}
+
+void Slam2D::finish() {
+  if (graph_.loopCount() > 0) solve();
+  const std::vector<double> w = graph_.loopWeights();
+  std::size_t next = 0;
+  for (auto& rec : loops_)
+    if (rec.decision.accepted && next < w.size()) rec.final_weight = w[next++];
+}
+
+std::vector<StampedPose2> Slam2D::trajectory() const { return assembler_.assemble(graph_.poses()); }
+
+std::vector<StampedPose2> Slam2D::keyframes() const {
+  std::vector<StampedPose2> out;
+  for (std::size_t k = 0; k < graph_.size(); ++k) out.push_back({kf_stamps_[k], graph_.pose(k)});
+  return out;
+}
+
+}  // namespace slamnav::slam

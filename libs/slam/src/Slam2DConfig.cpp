@@ -1,0 +1,24 @@
+#include "slamnav/slam/Slam2DConfig.h"
+
+#include "slamnav/config/Loader.h"
+
+namespace slamnav::slam {
+
+Slam2DConfig loadSlam2DConfig(config::Loader& loader) {
+  Slam2DConfig c;
+  c.preprocess = loader.load<odometry::PreprocessParams>("preprocess");
+  c.matcher = loader.load<odometry::MatcherParams>("matcher");
+  c.odometry = loader.load<odometry::OdometryParams>("odometry");
+  c.keyframes = loader.load<odometry::KeyframeParams>("keyframes");
+  c.loop_candidates = loader.load<LoopCandidateParams>("loop_candidates");
+  c.loop_closure = loader.load<LoopClosureParams>("loop_closure");
+  odometry::MatcherParams loop_defaults;
+  loop_defaults.max_iterations = 50;
+  loop_defaults.max_correction_m = 3.0;
+  c.loop_matcher = loader.load<odometry::MatcherParams>("loop_matcher", loop_defaults);
+  c.graph = loader.load<GraphParams>("graph");
+  c.optimizer = loader.load<backend::OptimizerParams>("optimizer");
+  return c;
+}
+
+}  // namespace slamnav::slam
