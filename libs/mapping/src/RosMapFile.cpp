@@ -1,0 +1,102 @@
+#include "slamnav/mapping/RosMapFile.h"
+
+#include <filesystem>
+#include <fstream>
+#include <mrpt/maps/COccupancyGridMap2D.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "RosMapYaml.h"
+#include "slamnav/common/AtomicFile.h"
+#include "slamnav/common/Error.h"
+#include "slamnav/mapping/GridMapStats.h"
+
+namespace slamnav::mapping {
+
+namespace fs = std::filesystem;
+using common::InputError;
+
+std::string writeRosMap(const std::string& yaml_path, const mrpt::maps::COccupancyGridMap2D& grid,
+                        const OccupancyThresholds& thresholds) {
+  const std::string png_path = fs::path(yaml_path).replace_extension(".png").string();
+  const int w = int(grid.getSizeX()), h = int(grid.getSizeY());
+  cv::Mat img(h, w, CV_8UC1);
+  for (int cy = 0; cy < h; ++cy) {
+    uchar* row = img.ptr<uchar>(h - 1 - cy);  // image row 0 is the top: the largest y
+    for (int cx = 0; cx < w; ++cx) switch (classifyCell(grid.getCell(cx, cy), thresholds)) {
+        case CellClass::Occupied: row[cx] = 0; break;
+        case CellClass::Free: row[cx] = 254; break;
+        case CellClass::Unknown: row[cx] = 205; break;
+      }
+  }
+  std::vector<uchar> png;
+  if (!cv::imencode(".png", img, png)) throw common::Error(png_path + ": cannot encode PNG");
+  common::writeFileAtomically(png_path, std::string(png.begin(), png.end()));
+
+  detail::RosMapYaml y;
+  y.image = fs::path(png_path).filename().string();
+  y.resolution = grid.getResolution();
+  y.origin = {grid.getXMin(), grid.getYMin(), 0.0};
+  y.occupied_thresh = thresholds.occupied;
+  y.free_thresh = thresholds.free;
+  common::writeFileAtomically(yaml_path, detail::formatRosMapYaml(y));
+  return png_path;
+}
+
+namespace {
+std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, InputError::kNoRecord, "cannot open map YAML");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// map_server: colour images are averaged over their colour channels.
+cv::Mat grey(const cv::Mat& img, const std::string& path) {
+  if (img.depth() != CV_8U) throw InputError(path, InputError::kNoRecord, "only 8-bit map images are supported");
+  if (img.channels() == 1) return img;
+  std::vector<cv::Mat> ch;
+  cv::split(img, ch);
+  const int colours = img.channels() == 4 ? 3 : img.channels();
+  cv::Mat sum = cv::Mat::zeros(img.size(), CV_32F);
+  for (int i = 0; i < colours; ++i) cv::accumulate(ch[i], sum);
+  cv::Mat out;
+  sum.convertTo(out, CV_8U, 1.0 / colours);
+  return out;
+}
+
+// p(free) of a pixel following map_server's trinary / scale modes.
+float cellValue(uchar pixel, const detail::RosMapYaml& y) {
+  const double occ = y.negate ? pixel / 255.0 : (255 - pixel) / 255.0;
+  if (occ > y.occupied_thresh) return 0.0f;
+  if (occ < y.free_thresh) return 1.0f;
+  if (y.mode == "trinary") return 0.5f;
+  return float(1.0 - (occ - y.free_thresh) / (y.occupied_thresh - y.free_thresh));
+}
+}  // namespace
+
+std::shared_ptr<mrpt::maps::COccupancyGridMap2D> readRosMap(const std::string& yaml_path) {
+  const detail::RosMapYaml y = detail::parseRosMapYaml(readText(yaml_path), yaml_path);
+  fs::path image = y.image;
+  if (image.is_relative()) image = fs::path(yaml_path).parent_path() / image;
+  const cv::Mat raw = cv::imread(image.string(), cv::IMREAD_UNCHANGED);
+  if (raw.empty())
+    throw InputError(yaml_path, InputError::kNoRecord, "key 'image': cannot read '" + image.string() + "'");
+  const cv::Mat img = grey(raw, image.string());
+  const double res = y.resolution;
+  auto grid = std::make_shared<mrpt::maps::COccupancyGridMap2D>(
+      float(y.origin[0]), float(y.origin[0] + img.cols * res), float(y.origin[1]),
+      float(y.origin[1] + img.rows * res), float(res));
+  if (int(grid->getSizeX()) != img.cols || int(grid->getSizeY()) != img.rows)
+    throw InputError(yaml_path, InputError::kNoRecord, "key 'resolution': grid size does not match the image");
+  for (int r = 0; r < img.rows; ++r) {
+    const uchar* row = img.ptr<uchar>(r);
+    for (int cx = 0; cx < img.cols; ++cx) grid->setCell(cx, img.rows - 1 - r, cellValue(row[cx], y));
+  }
+  return grid;
+}
+
+}  // namespace slamnav::mapping

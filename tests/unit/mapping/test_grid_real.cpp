@@ -1,0 +1,175 @@
+// Real scans: the first 200 ACES scans at their ground-truth poses make a
+// grid whose beams end in occupied cells and cross free space, and every map
+// file written reads back to the same content.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <mrpt/maps/COccupancyGridMap2D.h>
+#include <mrpt/maps/CSimplePointsMap.h>
+#include <mrpt/opengl/COpenGLScene.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "CarmenScans.h"
+#include "slamnav/mapping/GridMapFile.h"
+#include "slamnav/mapping/GridMapStats.h"
+#include "slamnav/mapping/MapOutputs.h"
+#include "slamnav/mapping/PriorMap.h"
+#include "slamnav/mapping/SimpleMapFile.h"
+
+using namespace slamnav;
+
+namespace {
+const std::string kData = SLAMNAV_SHARED_DATASETS;
+
+class AcesMap : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scans_ = testdata::carmenScansAtGroundTruth(kData + "/carmen/aces.log.gz", kData + "/carmen/aces.gt.tum", 200);
+    maps_ = mapping::buildMaps(scans_, {}, {});
+    dir_ = (std::filesystem::temp_directory_path() / "slamnav_mapping_aces").string();
+    std::filesystem::remove_all(dir_);
+    mapping::MapOutputParams out;
+    out.write_points_text = true;
+    written_ = mapping::writeMapOutputs(dir_, scans_, maps_, out);
+  }
+  static std::vector<mapping::PosedScan> scans_;
+  static mapping::MapProducts maps_;
+  static std::string dir_;
+  static std::vector<std::string> written_;
+
+  // Map-frame point at `fraction` of beam i of scan s.
+  static Eigen::Vector2d alongBeam(const mapping::PosedScan& s, std::size_t i, double fraction) {
+    const double r = fraction * s.scan->getScanRange(i), a = s.scan->getScanAngle(i);
+    return s.T_map_base * Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
+  }
+};
+std::vector<mapping::PosedScan> AcesMap::scans_;
+mapping::MapProducts AcesMap::maps_;
+std::string AcesMap::dir_;
+std::vector<std::string> AcesMap::written_;
+}  // namespace
+
+TEST_F(AcesMap, BeamsEndInOccupiedCellsAndCrossFreeSpace) {
+  ASSERT_EQ(scans_.size(), 200u);
+  const auto& g = *maps_.grid;
+  std::size_t beams = 0, end_occupied = 0, end_near_occupied = 0, mid_free = 0;
+  for (const auto& s : scans_)
+    for (std::size_t i = 0; i < s.scan->getScanSize(); i += 3) {
+      if (!s.scan->getScanRangeValidity(i) || s.scan->getScanRange(i) > 25.0f) continue;
+      ++beams;
+      const Eigen::Vector2d end = alongBeam(s, i, 1.0), mid = alongBeam(s, i, 0.5);
+      end_occupied += g.getPos(float(end.x()), float(end.y())) < 0.5;
+      bool near = false;
+      for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy)
+          near |= g.getCell(g.x2idx(end.x()) + dx, g.y2idx(end.y()) + dy) < 0.5;
+      end_near_occupied += near;
+      mid_free += g.getPos(float(mid.x()), float(mid.y())) > 0.5;
+    }
+  const double occ = double(end_occupied) / beams, fre = double(mid_free) / beams;
+  const double near = double(end_near_occupied) / beams;
+  std::printf("ACES 200 scans: %zu beams, %.1f %% end in an occupied cell, %.1f %% within one cell of one, "
+              "%.1f %% free at mid-range\n", beams, 100 * occ, 100 * near, 100 * fre);
+  // MRPT's fixed-point ray tracing puts an endpoint in its cell or a neighbour,
+  // and the ground truth itself is good to a few cm (datasets/README.md).
+  EXPECT_GT(occ, 0.75);
+  EXPECT_GT(near, 0.95);
+  EXPECT_GT(fre, 0.98);
+  const auto st = mapping::gridMapStats(g);
+  EXPECT_GT(st.free, 5 * st.occupied);  // corridors: far more free than wall cells
+  EXPECT_GT(st.knownAreaM2(), 200.0);
+}
+
+TEST_F(AcesMap, GridmapFileReadsBackIdentical) {
+  const auto back = mapping::loadPriorMap(dir_ + "/map.gridmap.gz");
+  const auto& g = *maps_.grid;
+  EXPECT_EQ(back->getSizeX(), g.getSizeX());
+  EXPECT_EQ(back->getSizeY(), g.getSizeY());
+  EXPECT_FLOAT_EQ(back->getXMin(), g.getXMin());
+  EXPECT_FLOAT_EQ(back->getYMin(), g.getYMin());
+  EXPECT_FLOAT_EQ(back->getResolution(), g.getResolution());
+  EXPECT_TRUE(back->getRawMap() == g.getRawMap());
+  EXPECT_EQ(back->likelihoodOptions.likelihoodMethod, g.likelihoodOptions.likelihoodMethod);
+}
+
+TEST_F(AcesMap, RosMapHasFlippedRowsAndTheRightOrigin) {
+  const auto& g = *maps_.grid;
+  const cv::Mat img = cv::imread(dir_ + "/map.png", cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(img.type(), CV_8UC1);
+  ASSERT_EQ(img.cols, int(g.getSizeX()));
+  ASSERT_EQ(img.rows, int(g.getSizeY()));
+  // The ROS metric position of pixel (row, col) centre is
+  // origin + ((col + 0.5) * res, (rows - row - 0.5) * res); it must be the same cell.
+  std::ifstream yaml(dir_ + "/map.yaml");
+  std::string text((std::istreambuf_iterator<char>(yaml)), {});
+  EXPECT_NE(text.find("image: map.png"), std::string::npos) << text;
+  EXPECT_NE(text.find("negate: 0"), std::string::npos) << text;
+  const auto back = mapping::loadPriorMap(dir_ + "/map.yaml");
+  EXPECT_NEAR(back->getXMin(), g.getXMin(), 1e-4);
+  EXPECT_NEAR(back->getYMin(), g.getYMin(), 1e-4);
+  EXPECT_FLOAT_EQ(back->getResolution(), g.getResolution());
+  std::size_t checked = 0, agree = 0;
+  for (const auto& s : scans_) {
+    for (std::size_t i = 0; i < s.scan->getScanSize(); i += 7) {
+      if (!s.scan->getScanRangeValidity(i)) continue;
+      const double range = s.scan->getScanRange(i), a = s.scan->getScanAngle(i);
+      const Eigen::Vector2d p = s.T_map_base * Eigen::Vector2d(range * std::cos(a), range * std::sin(a));
+      const int cx = g.x2idx(p.x()), cy = g.y2idx(p.y());
+      const uchar px = img.at<uchar>(img.rows - 1 - cy, cx);
+      const auto cls = mapping::classifyCell(g.getCell(cx, cy));
+      const uchar expected = cls == mapping::CellClass::Occupied ? 0 : cls == mapping::CellClass::Free ? 254 : 205;
+      ++checked;
+      agree += px == expected;
+      EXPECT_EQ(mapping::classifyCell(back->getPos(float(p.x()), float(p.y()))), cls);
+    }
+  }
+  EXPECT_GT(checked, 1000u);
+  EXPECT_EQ(agree, checked);
+}
+
+TEST_F(AcesMap, MrptReadsOurRosMapTheSameWay) {
+  mrpt::maps::COccupancyGridMap2D mrpt_grid;
+  ASSERT_TRUE(mrpt_grid.loadFromROSMapServerYAML(dir_ + "/map.yaml"));
+  const auto& g = *maps_.grid;
+  EXPECT_EQ(mrpt_grid.getSizeX(), g.getSizeX());
+  EXPECT_NEAR(mrpt_grid.getYMin(), g.getYMin(), 1e-3);
+  std::size_t same = 0, n = 0;
+  for (unsigned cy = 0; cy < g.getSizeY(); cy += 3)
+    for (unsigned cx = 0; cx < g.getSizeX(); cx += 3) {
+      const auto ours = mapping::classifyCell(g.getCell(int(cx), int(cy)));
+      if (ours == mapping::CellClass::Unknown) continue;
+      ++n;
+      same += (ours == mapping::CellClass::Occupied) == (mrpt_grid.getCell(int(cx), int(cy)) < 0.5);
+    }
+  EXPECT_GT(n, 1000u);
+  EXPECT_GT(double(same) / n, 0.99);
+}
+
+TEST_F(AcesMap, SimplemapSceneAndPointsReadBack) {
+  const auto keyframes = mapping::readSimpleMap(dir_ + "/map.simplemap");
+  ASSERT_EQ(keyframes.size(), scans_.size());
+  EXPECT_NEAR(keyframes[123].T_map_base.x, scans_[123].T_map_base.x, 1e-9);
+  EXPECT_NEAR(keyframes[123].T_map_base.yaw, scans_[123].T_map_base.yaw, 1e-9);
+  EXPECT_FLOAT_EQ(keyframes[123].scan->getScanRange(90), scans_[123].scan->getScanRange(90));
+
+  mrpt::opengl::COpenGLScene scene;
+  ASSERT_TRUE(scene.loadFromFile(dir_ + "/scene.3Dscene"));
+  EXPECT_TRUE(scene.getByName("grid_map"));
+  EXPECT_TRUE(scene.getByName("point_map"));
+  EXPECT_TRUE(scene.getByName("trajectory"));
+
+  std::ifstream ply(dir_ + "/map_points.ply");
+  std::string line;
+  std::size_t vertices = 0, lines_after_header = 0;
+  bool header = true;
+  while (std::getline(ply, line)) {
+    if (header && line.rfind("element vertex ", 0) == 0) vertices = std::stoul(line.substr(15));
+    if (!header) ++lines_after_header;
+    if (line == "end_header") header = false;
+  }
+  EXPECT_EQ(vertices, maps_.points->size());
+  EXPECT_EQ(lines_after_header, vertices);
+  EXPECT_GT(vertices, 10000u);
+  EXPECT_EQ(written_.size(), 7u);
+}
