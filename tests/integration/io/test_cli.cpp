@@ -19,7 +19,10 @@ struct Result {
 
 Result run(const std::string& args) {
   const auto dir = std::filesystem::temp_directory_path();
-  const std::string out = (dir / "slamnav_cli.out").string(), err = (dir / "slamnav_cli.err").string();
+  // ctest runs these tests in parallel processes: one pair of files per test.
+  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::string out = (dir / ("slamnav_io_cli_" + name + ".out")).string();
+  const std::string err = (dir / ("slamnav_io_cli_" + name + ".err")).string();
   Result r;
   const int status = std::system((kExe + " " + args + " >" + out + " 2>" + err).c_str());
   r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -43,7 +46,7 @@ TEST(Cli, InfoOnMissingFileFailsWithOneClearLine) {
 }
 
 TEST(Cli, InfoJsonAndOutDirectory) {
-  const auto dir = std::filesystem::temp_directory_path() / "slamnav_cli_info";
+  const auto dir = std::filesystem::temp_directory_path() / "slamnav_io_cli_info";
   std::filesystem::remove_all(dir);
   const Result r = run("info \"" + kMrpt + "/localization_demo.rawlog\" --json --out " + dir.string());
   ASSERT_EQ(r.rc, 0) << r.err;
@@ -57,7 +60,7 @@ TEST(Cli, InfoJsonAndOutDirectory) {
 }
 
 TEST(Cli, BadConfigKeyIsAnError) {
-  const auto ini = std::filesystem::temp_directory_path() / "slamnav_cli_bad.ini";
+  const auto ini = std::filesystem::temp_directory_path() / "slamnav_io_cli_bad.ini";
   std::ofstream(ini) << "[input]\nreorder_windw_s = 1\n";
   const Result r = run("info \"" + kMrpt + "/localization_demo.rawlog\" --config " + ini.string());
   EXPECT_NE(r.rc, 0);

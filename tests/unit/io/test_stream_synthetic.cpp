@@ -20,7 +20,9 @@ namespace {
 constexpr double kImuPeriodS = 0.02;
 
 std::string writeSyntheticRawlog() {
-  const std::string path = (std::filesystem::temp_directory_path() / "slamnav_io_synthetic.rawlog").string();
+  // One file per test: ctest runs the tests of this binary in parallel processes.
+  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::string path = (std::filesystem::temp_directory_path() / ("slamnav_io_" + name + ".rawlog")).string();
   io::RawlogWriter w(path);
   // LASER arrives out of order (1.1 after 1.2), once with a zero stamp, once duplicated, then a gap.
   const std::vector<double> scans = {1.0, 1.2, 1.1, 0.0, 1.3, 1.3, 5.0};
