@@ -22,12 +22,19 @@ eval::EvalParams loadParams(const app::Args& args, config::Loader& loader) {
     if (!(*dt > 0)) throw common::UsageError("eval: --max-dt must be positive");
     params.max_stamp_diff_s = *dt;
   }
+  if (const auto a = args.option("align")) {
+    if (*a != "planar" && *a != "se3" && *a != "sim3" && *a != "none")
+      throw common::UsageError("eval: --align must be planar, se3, sim3 or none");
+    params.alignment = *a;
+  }
+  config::SectionWriter record(loader.effective(), "eval");  // effective.ini shows the command-line overrides
+  params.visit(record);
   loader.finish();
   return params;
 }
 
 int runEval(const app::Args& raw) {
-  const auto args = raw.parse({"est", "gt", "relations", "plot", "config", "out", "max-dt"}, {"json"});
+  const auto args = raw.parse({"est", "gt", "relations", "plot", "config", "out", "max-dt", "align"}, {"json"});
   const auto est_path = args.required("est");
   const auto gt_path = args.option("gt");
   const auto rel_path = args.option("relations");
@@ -50,6 +57,8 @@ int runEval(const app::Args& raw) {
   if (const auto out = args.option("out")) {
     common::ensureDirectory(*out);
     common::writeFileAtomically(*out + "/eval.json", json);
+    if (report.ate && report.ate->ok())
+      common::writeFileAtomically(*out + "/ate_errors.txt", eval::formatAteErrors(*report.ate, *gt));
     loader.effective().save(*out + "/effective.ini");
   }
   if (const auto plot = args.option("plot")) {
@@ -64,5 +73,5 @@ int runEval(const app::Args& raw) {
 
 SLAMNAV_COMMAND("eval", "trajectory accuracy: ATE, RPE, relations metric",
                 "eval --est EST.tum [--gt GT.tum] [--relations FILE.relations] [--plot out.png] "
-                "[--config eval.ini] [--max-dt S] [--out DIR] [--json]",
+                "[--config eval.ini] [--max-dt S] [--align planar|se3|sim3|none] [--out DIR] [--json]",
                 runEval);

@@ -3,7 +3,7 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 slamnav_add_library(eval
   SOURCES src/Trajectory.cpp src/NumericLines.cpp src/TumFile.cpp src/Association.cpp
-          src/PlanarAlignment.cpp src/ErrorStats.cpp src/AbsoluteTrajectoryError.cpp
+          src/PlanarAlignment.cpp src/SpatialAlignment.cpp src/ErrorStats.cpp src/AbsoluteTrajectoryError.cpp
           src/RelativePoseError.cpp src/Relations.cpp src/EvalParams.cpp src/Evaluation.cpp
           src/TrajectoryPlot.cpp
   PUBLIC_DEPS slamnav::common slamnav::config Eigen3::Eigen

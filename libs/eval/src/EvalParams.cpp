@@ -9,7 +9,9 @@ void EvalParams::validate() const {
     if (k != std::floor(k)) throw config::InvalidParam("rpe_steps", "steps must be whole numbers");
 }
 
-AteParams EvalParams::ate() const { return {max_stamp_diff_s, std::size_t(min_associations)}; }
+AteParams EvalParams::ate() const {
+  return {max_stamp_diff_s, std::size_t(min_associations), alignmentFromString(alignment)};
+}
 
 RpeParams EvalParams::rpe() const {
   RpeParams p;

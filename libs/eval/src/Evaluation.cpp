@@ -1,5 +1,6 @@
 #include "slamnav/eval/Evaluation.h"
 
+#include <cmath>
 #include <cstdio>
 
 namespace slamnav::eval {
@@ -35,11 +36,13 @@ std::string formatText(const EvalReport& r) {
     out += fmt("associated poses: %.0f of %.0f estimated, %.0f ground truth\n", double(a.pairs.size()),
                double(a.est_poses), double(a.gt_poses));
     if (!a.ok()) return out + "ATE: failed: " + toString(a.status) + "\n";
+    out += std::string("ATE alignment: ") + toString(a.alignment) + "\n";
     out += fmt("ATE RMSE: %.4f m (mean %.4f, median %.4f, max %.4f)\n", a.translation_m.rmse, a.translation_m.mean,
                a.translation_m.median, a.translation_m.max);
     out += fmt("ATE rotation RMSE: %.3f deg\n", a.rotation_deg.rmse);
-    out += fmt("alignment T_gt_est: x %.4f y %.4f yaw %.3f deg\n", a.T_gt_est.x, a.T_gt_est.y,
-               a.T_gt_est.yaw * 180 / M_PI);
+    out += fmt("alignment T_gt_est: x %.4f y %.4f yaw %.3f deg", a.T_gt_est.x, a.T_gt_est.y,
+               a.T_gt_est.yaw * 180 / M_PI) +
+           (std::abs(a.scale - 1.0) > 1e-9 ? fmt(" scale %.5f\n", a.scale) : std::string("\n"));
   }
   for (const auto& e : r.rpe)
     out += "RPE " + e.label() +
@@ -54,14 +57,27 @@ std::string formatText(const EvalReport& r) {
   return out;
 }
 
+std::string formatAteErrors(const AteResult& ate, const Trajectory& gt) {
+  std::string out = "# gt_stamp translation_error_m rotation_error_deg (after alignment)\n";
+  char buf[128];
+  for (std::size_t k = 0; k < ate.translation_errors_m.size(); ++k) {
+    std::snprintf(buf, sizeof buf, "%.6f %.6f %.4f\n", gt[ate.pairs[k].gt].stamp_s, ate.translation_errors_m[k],
+                  ate.rotation_errors_deg[k]);
+    out += buf;
+  }
+  return out;
+}
+
 std::string formatJson(const EvalReport& r) {
   std::string out = "{";
   if (r.ate) {
     const auto& a = *r.ate;
-    out += "\"ate\": {\"status\": \"" + std::string(toString(a.status)) + "\", ";
+    out += "\"ate\": {\"status\": \"" + std::string(toString(a.status)) + "\", \"alignment\": \"" +
+           toString(a.alignment) + "\", ";
     out += fmt("\"est_poses\": %.0f, \"gt_poses\": %.0f, \"associated\": %.0f, ", double(a.est_poses),
                double(a.gt_poses), double(a.pairs.size()));
-    out += fmt("\"T_gt_est\": [%.6f, %.6f, %.6f], ", a.T_gt_est.x, a.T_gt_est.y, a.T_gt_est.yaw);
+    out += fmt("\"T_gt_est\": [%.6f, %.6f, %.6f], \"scale\": %.6g, ", a.T_gt_est.x, a.T_gt_est.y, a.T_gt_est.yaw,
+               a.scale);
     out += "\"translation_m\": " + statsJson(a.translation_m) + ", \"rotation_deg\": " + statsJson(a.rotation_deg) +
            "}";
   }

@@ -16,26 +16,34 @@ std::string RpeResult::label() const {
 
 namespace {
 struct PoseSequences {
-  std::vector<common::Pose2> est, gt;
+  std::vector<Eigen::Isometry3d> est, gt;
   std::vector<double> gt_distance_m;  ///< cumulative path length along gt
 };
+
+Eigen::Isometry3d isometry(const StampedPose& p) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = p.q_world_body.toRotationMatrix();
+  T.translation() = p.t_world_body;
+  return T;
+}
 
 PoseSequences sequences(const Trajectory& est, const Trajectory& gt, const std::vector<AssociatedPair>& pairs) {
   PoseSequences s;
   for (const auto& p : pairs) {
-    s.est.push_back(est[p.est].planar());
-    s.gt.push_back(gt[p.gt].planar());
-    const double d = s.gt.size() < 2 ? 0.0 : (s.gt.back().translation() - s.gt[s.gt.size() - 2].translation()).norm();
-    s.gt_distance_m.push_back(s.gt_distance_m.empty() ? 0.0 : s.gt_distance_m.back() + d);
+    s.est.push_back(isometry(est[p.est]));
+    s.gt.push_back(isometry(gt[p.gt]));
+    const std::size_t n = s.gt.size();
+    const double d = n < 2 ? 0.0 : (s.gt[n - 1].translation() - s.gt[n - 2].translation()).norm();
+    s.gt_distance_m.push_back(n < 2 ? 0.0 : s.gt_distance_m.back() + d);
   }
   return s;
 }
 
-// Accumulates the error of the motion i -> j into t and r.
+// Accumulates the error of the motion i -> j, inv(gt_i^-1 gt_j) * est_i^-1 est_j, into t and r.
 void addPair(const PoseSequences& s, std::size_t i, std::size_t j, std::vector<double>& t, std::vector<double>& r) {
-  const common::Pose2 E = common::between(s.gt[i], s.gt[j]).inverse() * common::between(s.est[i], s.est[j]);
+  const Eigen::Isometry3d E = (s.gt[i].inverse() * s.gt[j]).inverse() * (s.est[i].inverse() * s.est[j]);
   t.push_back(E.translation().norm());
-  r.push_back(std::abs(E.yaw) * 180.0 / M_PI);
+  r.push_back(Eigen::AngleAxisd(E.linear()).angle() * 180.0 / M_PI);
 }
 
 RpeResult finish(RpeResult::Unit unit, double delta, std::vector<double> t, std::vector<double> r) {

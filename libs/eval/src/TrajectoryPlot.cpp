@@ -47,7 +47,7 @@ void writeTrajectoryPlot(const std::string& png_path, const Trajectory& est, con
   std::vector<Eigen::Vector2d> gt_xy, est_xy;
   for (const auto& p : ate.pairs) {
     gt_xy.push_back(gt[p.gt].t_world_body.head<2>());
-    est_xy.push_back(ate.T_gt_est * Eigen::Vector2d(est[p.est].t_world_body.head<2>()));
+    est_xy.push_back(alignedPosition(ate, est[p.est]).head<2>());
   }
   std::vector<Eigen::Vector2d> all = gt_xy;
   all.insert(all.end(), est_xy.begin(), est_xy.end());

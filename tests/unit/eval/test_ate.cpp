@@ -99,3 +99,57 @@ TEST(Ate, OneToOneAssociation) {
   EXPECT_EQ(pairs[0].gt, 0u);  // the closer one wins
   EXPECT_EQ(pairs[1].gt, 2u);
 }
+
+namespace {
+// A 3D helix with changing attitude (like a handheld or legged trajectory).
+eval::Trajectory helix(int n) {
+  eval::Trajectory t;
+  for (int i = 0; i < n; ++i) {
+    const double a = 0.05 * i;
+    eval::StampedPose p;
+    p.stamp_s = i * 0.1;
+    p.t_world_body = {3 * std::cos(a), 3 * std::sin(a), 0.2 * a};
+    p.q_world_body = Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.3 * std::sin(a), Eigen::Vector3d::UnitX());
+    t.append(p);
+  }
+  return t;
+}
+
+eval::Trajectory similarity(const eval::Trajectory& t, const Eigen::Quaterniond& q, const Eigen::Vector3d& d, double s) {
+  eval::Trajectory out;
+  for (auto p : t.poses()) {
+    p.t_world_body = s * (q * p.t_world_body) + d;
+    p.q_world_body = q * p.q_world_body;
+    out.append(p);
+  }
+  return out;
+}
+}  // namespace
+
+TEST(Ate, Se3AndSim3AlignmentsRecoverKnownTransforms) {
+  const auto gt = helix(300);
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
+  const Eigen::Vector3d d(4, -2, 1);
+  eval::AteParams p;
+  p.alignment = eval::Alignment::Se3;
+  const auto rigid = eval::computeAte(similarity(gt, q, d, 1.0), gt, p);
+  ASSERT_TRUE(rigid.ok());
+  EXPECT_LT(rigid.translation_m.max, 1e-9);
+  EXPECT_LT(rigid.rotation_deg.max, 1e-6);
+  EXPECT_NEAR(rigid.scale, 1.0, 1e-12);
+
+  const auto scaled = similarity(gt, q, d, 2.5);
+  EXPECT_GT(eval::computeAte(scaled, gt, p).translation_m.rmse, 1.0);  // SE(3) cannot undo a scale
+  p.alignment = eval::Alignment::Sim3;
+  const auto sim = eval::computeAte(scaled, gt, p);
+  EXPECT_LT(sim.translation_m.max, 1e-9);
+  EXPECT_NEAR(sim.scale, 1 / 2.5, 1e-12);
+
+  // A planar alignment cannot undo a tilt; "none" does not align at all.
+  p.alignment = eval::Alignment::Planar;
+  EXPECT_GT(eval::computeAte(similarity(gt, q, d, 1.0), gt, p).translation_m.rmse, 0.5);
+  p.alignment = eval::Alignment::None;
+  EXPECT_LT(eval::computeAte(gt, gt, p).translation_m.max, 1e-12);
+  EXPECT_NEAR(eval::computeAte(similarity(gt, Eigen::Quaterniond::Identity(), d, 1.0), gt, p).translation_m.rmse,
+              d.norm(), 1e-9);
+}

@@ -35,7 +35,7 @@ std::string tempDir(const std::string& name) {
 
 TEST(EvalCli, GroundTruthAgainstItselfWritesJsonPlotAndEffectiveConfig) {
   const std::string dir = tempDir("slamnav_eval_cli");
-  const auto r = run("--est " + kGt + " --gt " + kGt + " --json --plot " + dir + "/plot.png --out " + dir);
+  const auto r = run("--est " + kGt + " --gt " + kGt + " --json --align se3 --plot " + dir + "/plot.png --out " + dir);
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("\"associated\": 440"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"rmse\": 0,"), std::string::npos) << r.out;
@@ -43,9 +43,12 @@ TEST(EvalCli, GroundTruthAgainstItselfWritesJsonPlotAndEffectiveConfig) {
   EXPECT_FALSE(img.empty());
   EXPECT_GT(img.cols, 500);
   EXPECT_TRUE(std::filesystem::exists(dir + "/eval.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/ate_errors.txt"));
   std::ifstream eff(dir + "/effective.ini");
   std::string text((std::istreambuf_iterator<char>(eff)), {});
   EXPECT_NE(text.find("max_stamp_diff_s"), std::string::npos) << text;
+  EXPECT_NE(text.find("alignment = se3"), std::string::npos) << text;
+  EXPECT_NE(r.out.find("\"alignment\": \"se3\""), std::string::npos) << r.out;
 }
 
 TEST(EvalCli, BadInputsFailWithOneClearLine) {

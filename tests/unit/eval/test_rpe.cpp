@@ -42,3 +42,25 @@ TEST(Rpe, PerfectEstimateHasZeroError) {
   for (std::size_t i = 0; i < 50; ++i) pairs.push_back({i, i});
   for (const auto& r : eval::computeRpe(gt, gt, pairs, {})) EXPECT_LT(r.translation_m.max, 1e-12) << r.label();
 }
+
+TEST(Rpe, SpatialMotionErrorIncludesRollAndPitch) {
+  // Same positions, but the estimate rolls 1 deg more per step.
+  eval::Trajectory gt, est;
+  for (int i = 0; i < 20; ++i) {
+    eval::StampedPose g;
+    g.stamp_s = i;
+    g.t_world_body = {0.1 * i, 0, 0};
+    gt.append(g);
+    eval::StampedPose e = g;
+    e.q_world_body = Eigen::Quaterniond(Eigen::AngleAxisd(i * M_PI / 180, Eigen::Vector3d::UnitX()));
+    est.append(e);
+  }
+  std::vector<eval::AssociatedPair> pairs;
+  for (std::size_t i = 0; i < 20; ++i) pairs.push_back({i, i});
+  eval::RpeParams p;
+  p.steps = {1, 5};
+  p.distances_m = {};
+  const auto r = eval::computeRpe(est, gt, pairs, p);
+  EXPECT_NEAR(r[0].rotation_deg.mean, 1.0, 1e-9);
+  EXPECT_NEAR(r[1].rotation_deg.mean, 5.0, 1e-9);
+}

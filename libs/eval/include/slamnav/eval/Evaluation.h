@@ -26,5 +26,7 @@ EvalReport evaluate(const Trajectory& est, const std::optional<Trajectory>& gt,
 std::string formatText(const EvalReport& report);
 /// The same as one JSON object.
 std::string formatJson(const EvalReport& report);
+/// One line per associated pose: ground-truth stamp and its errors.
+std::string formatAteErrors(const AteResult& ate, const Trajectory& gt);
 
 }  // namespace slamnav::eval

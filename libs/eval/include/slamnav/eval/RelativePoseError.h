@@ -1,6 +1,7 @@
 // Relative pose error (Sturm et al. 2012; Geiger et al. 2012 for distances):
 // the error of the motion between two associated poses a fixed number of
-// steps, or a fixed travelled ground-truth distance, apart. No alignment needed.
+// steps, or a fixed travelled ground-truth distance, apart, in SE(3) (planar
+// trajectories give |yaw| errors). No alignment needed.
 #pragma once
 
 #include <string>
