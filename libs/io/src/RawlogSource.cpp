@@ -63,7 +63,8 @@ class RawlogSource : public RecordSource {
     } else if (auto sf = std::dynamic_pointer_cast<CSensoryFrame>(obj)) {
       sawFrames_ = true;
       for (const auto& o : *sf) out.push_back(adaptObservation(o, record));
-      if (pending_action_) out.push_back(actionOdometry(out, report));
+      // The odometry up to this frame goes first: with equal stamps it is delivered before the scans.
+      if (pending_action_) out.insert(out.begin(), actionOdometry(out, report));
     } else if (auto acts = std::dynamic_pointer_cast<CActionCollection>(obj)) {
       sawFrames_ = true;
       takeActions(*acts, record, report);

@@ -39,8 +39,8 @@ void labelText(std::ostringstream& o, const LabelStats& s) {
     o << "  " << (s.kind == SensorKind::Scan2D ? "rays" : "points") << " " << s.min_points << ".."
       << s.max_points << " (mean " << fmt("%.1f", s.meanPoints()) << ")";
     if (s.kind == SensorKind::Scan2D)
-      o << ", fov " << fmt("%.2f", s.fov_deg) << " deg (first to last ray " << fmt("%.2f", s.aperture_deg)
-        << ", " << fmt("%.3f", s.resolution_deg) << " deg apart, " << (s.right_to_left ? "CCW" : "CW")
+      o << ", fov " << fmt("%.2f", s.fov_deg) << " deg (rays x " << fmt("%.3f", s.resolution_deg)
+        << " deg; first to last ray " << fmt("%.2f", s.aperture_deg) << ", " << (s.right_to_left ? "CCW" : "CW")
         << "), max range " << fmt("%.2f", s.max_range_m) << " m";
     if (s.invalid_values) o << ", " << s.invalid_values << " NaN/inf filtered";
     o << "\n";
