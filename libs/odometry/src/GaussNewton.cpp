@@ -12,20 +12,27 @@ Step solveStep(const LinearSystem& sys, double length_m, double eigen_ratio) {
   const Eigen::Vector3d s(1.0, 1.0, 1.0 / std::max(length_m, 1e-3));
   const Eigen::Matrix3d Hs = s.asDiagonal() * sys.H * s.asDiagonal();
   const Eigen::Vector3d gs = s.asDiagonal() * sys.g;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(Hs);
+  // Which directions the geometry constrains: from the line pairs when there
+  // are any (point pairs also "constrain" a corridor by its sampling pattern).
+  const Eigen::Matrix3d& Hg = sys.line_pairs >= 3 ? sys.H_line : sys.H;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(s.asDiagonal() * Hg * s.asDiagonal());
   const Eigen::Vector3d& lambda = es.eigenvalues();  // ascending
   Step step;
-  Eigen::Vector3d ds = Eigen::Vector3d::Zero();
-  const double lmax = lambda(2);
+  Eigen::Matrix<double, 3, Eigen::Dynamic> P(3, 0);  // observable directions
   for (int i = 0; i < 3; ++i) {
-    const Eigen::Vector3d v = es.eigenvectors().col(i);
-    if (lmax <= 0 || lambda(i) <= eigen_ratio * lmax || lambda(i) <= 1e-12 * (1 + lmax)) {
-      step.basis.col(step.degenerate_dims++) = v;
-      continue;
+    const bool weak = lambda(2) <= 0 || lambda(i) <= eigen_ratio * lambda(2) || lambda(i) <= 1e-12 * (1 + lambda(2));
+    if (weak) {
+      step.basis.col(step.degenerate_dims++) = es.eigenvectors().col(i);
+    } else {
+      P.conservativeResize(3, P.cols() + 1);
+      P.col(P.cols() - 1) = es.eigenvectors().col(i);
     }
-    ds -= v * (v.dot(gs) / lambda(i));
   }
-  step.delta = s.asDiagonal() * ds;
+  if (P.cols() == 0) return step;
+  // Gauss-Newton restricted to the observable subspace (solution remapping).
+  const Eigen::MatrixXd Hp = P.transpose() * Hs * P;
+  const Eigen::VectorXd y = Hp.ldlt().solve(-(P.transpose() * gs));
+  step.delta = s.asDiagonal() * (P * y);
   return step;
 }
 
@@ -51,14 +58,22 @@ LinearSystem icpSystem(const Points2& source, const MatchTarget& target, const c
     J.leftCols<2>().setIdentity();
     J.col(2) = perp(ps);
     const Eigen::Vector2d rb = Rt * (pw - q);
-    if (point_to_line && target.hasNormal(nb->index)) {
+    const bool has_normal = target.hasNormal(nb->index);
+    if (has_normal) {
       const Eigen::Vector2d n = Rt * target.normal(nb->index);
       const Eigen::RowVector3d j = n.transpose() * J;
       const double r = n.dot(rb);
       const double w = kernel.weight(r);
-      sys.H += w * j.transpose() * j;
-      sys.g += w * j.transpose() * r;
-    } else {
+      sys.H_line += w * j.transpose() * j;
+      ++sys.line_pairs;
+      if (point_to_line) {
+        sys.H += w * j.transpose() * j;
+        sys.g += w * j.transpose() * r;
+      }
+    }
+    // Point-to-point for the point-to-point matcher, and for target points
+    // without a normal (corners, isolated returns), which carry information too.
+    if (!point_to_line || !has_normal) {
       const double w = kernel.weight(rb.norm());
       sys.H += w * J.transpose() * J;
       sys.g += w * J.transpose() * rb;
@@ -124,21 +139,25 @@ AlignmentQuality evaluateAlignment(const Points2& source, const MatchTarget& tar
       detail::icpSystem(source, target, T_target_source, p.inlier_distance_m, 1.0, plain, true);
   // Residuals of the same pairs (point-to-line where a normal exists).
   double sum2_line = 0, sum2_point = 0;
+  std::size_t n_all = 0;
   for (const auto& ps : source) {
     const Eigen::Vector2d pw = T_target_source * ps;
     const auto nb = target.nearest(pw, p.inlier_distance_m);
     if (!nb) continue;
+    ++n_all;
     sum2_point += nb->distance2;
     const Eigen::Vector2d d = pw - target.points()[nb->index];
-    sum2_line += target.hasNormal(nb->index) ? std::pow(target.normal(nb->index).dot(d), 2) : d.squaredNorm();
+    if (target.hasNormal(nb->index)) sum2_line += std::pow(target.normal(nb->index).dot(d), 2);
   }
-  q.inliers = sys.pairs;
-  q.overlap = double(sys.pairs) / double(source.size());
-  if (sys.pairs == 0) return q;
-  q.fitness_m = std::sqrt(sum2_point / double(sys.pairs));
-  const double dof = std::max(1.0, double(sys.pairs) - 3.0);
+  q.inliers = n_all;
+  q.overlap = double(n_all) / double(source.size());
+  if (n_all == 0) return q;
+  q.fitness_m = std::sqrt(sum2_point / double(n_all));
+  // Only the line pairs: point pairs at corners and isolated returns help the
+  // fit but would overstate what a corridor constrains.
+  const double dof = std::max(1.0, double(sys.line_pairs) - 3.0);
   const double sigma2 = std::max(sum2_line / dof, p.min_residual_sigma_m * p.min_residual_sigma_m);
-  q.information = sys.H / sigma2;
+  q.information = sys.H_line / sigma2;
   const detail::Step probe = detail::solveStep(sys, detail::rmsRadius(source), p.degeneracy_eigen_ratio);
   q.degenerate_dims = probe.degenerate_dims;
   q.degenerate_basis = probe.basis;

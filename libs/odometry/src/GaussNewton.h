@@ -17,6 +17,10 @@ struct LinearSystem {
   Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
   Eigen::Vector3d g = Eigen::Vector3d::Zero();
   std::size_t pairs = 0;
+  /// Point-to-line part alone (target points with normals): what the geometry
+  /// constrains, used to find degenerate directions.
+  Eigen::Matrix3d H_line = Eigen::Matrix3d::Zero();
+  std::size_t line_pairs = 0;
 };
 
 struct Step {

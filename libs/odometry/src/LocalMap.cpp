@@ -2,24 +2,45 @@
 
 #include <cmath>
 
-#include "slamnav/odometry/ScanPreprocessor.h"
+#include <cstdint>
+#include <unordered_set>
 
 namespace slamnav::odometry {
 
 void LocalMap::insert(const Points2& points_base, const common::Pose2& T_odom_base) {
-  Scan s{T_odom_base, {}};
+  Scan s{T_odom_base, {}, {}};
   s.points_odom.reserve(points_base.size());
   for (const auto& p : points_base) s.points_odom.push_back(T_odom_base * p);
+  s.normals_odom.assign(points_base.size(), Eigen::Vector2d::Constant(std::nan("")));  // computed in the merged map
   scans_.push_back(std::move(s));
   while (static_cast<int>(scans_.size()) > limits_.max_scans) scans_.pop_front();
-  Points2 merged;
-  for (const auto& sc : scans_) {
-    const double d = std::hypot(sc.T_odom_base.x - T_odom_base.x, sc.T_odom_base.y - T_odom_base.y);
-    if (d > limits_.radius_m) continue;
-    for (const auto& p : sc.points_odom)
-      if ((p - T_odom_base.translation()).norm() <= limits_.radius_m) merged.push_back(p);
+  target_ = merge(T_odom_base.translation());
+}
+
+std::shared_ptr<const MatchTarget> LocalMap::merge(const Eigen::Vector2d& centre) {
+  // One point per voxel, the oldest first: older points anchor the map.
+  std::unordered_set<std::uint64_t> seen;
+  Points2 pts;
+  std::vector<Eigen::Vector2d> normals;
+  std::vector<Eigen::Vector2d*> origin;  // where each merged point's normal is stored
+  const double inv = 1.0 / limits_.voxel_m;
+  for (auto& sc : scans_) {
+    if ((sc.T_odom_base.translation() - centre).norm() > limits_.radius_m) continue;
+    for (std::size_t i = 0; i < sc.points_odom.size(); ++i) {
+      const Eigen::Vector2d& p = sc.points_odom[i];
+      if ((p - centre).norm() > limits_.radius_m) continue;
+      const auto ix = static_cast<std::int32_t>(std::floor(p.x() * inv));
+      const auto iy = static_cast<std::int32_t>(std::floor(p.y() * inv));
+      if (!seen.insert((std::uint64_t(std::uint32_t(ix)) << 32) | std::uint32_t(iy)).second) continue;
+      pts.push_back(p);
+      normals.push_back(sc.normals_odom[i]);
+      origin.push_back(&sc.normals_odom[i]);
+    }
   }
-  target_ = std::make_shared<MatchTarget>(voxelDownsample(merged, limits_.voxel_m), limits_.normal_radius_m);
+  // Normals are computed once, in the map a point first joins, and kept.
+  auto target = std::make_shared<MatchTarget>(std::move(pts), std::move(normals), limits_.normal_radius_m);
+  for (std::size_t i = 0; i < origin.size(); ++i) *origin[i] = target->normal(i);
+  return target;
 }
 
 }  // namespace slamnav::odometry

@@ -1,6 +1,7 @@
 #include "slamnav/odometry/MatchTarget.h"
 
 #include <Eigen/Eigenvalues>
+#include <cassert>
 #include <nanoflann.hpp>
 
 namespace slamnav::odometry {
@@ -47,11 +48,25 @@ MatchTarget::MatchTarget(Points2 points, double normal_radius_m, int normal_neig
     : points_(std::move(points)), normals_(points_.size(), Eigen::Vector2d::Zero()) {
   if (points_.empty()) return;
   tree_ = std::make_unique<Tree>(&points_);
+  computeNormals(normal_radius_m, normal_neighbours, false);
+}
+
+MatchTarget::MatchTarget(Points2 points, std::vector<Eigen::Vector2d> normals, double normal_radius_m,
+                         int normal_neighbours)
+    : points_(std::move(points)), normals_(std::move(normals)) {
+  assert(normals_.size() == points_.size());
+  if (points_.empty()) return;
+  tree_ = std::make_unique<Tree>(&points_);
+  computeNormals(normal_radius_m, normal_neighbours, true);
+}
+
+void MatchTarget::computeNormals(double normal_radius_m, int normal_neighbours, bool only_nan) {
   const std::size_t k = std::min<std::size_t>(std::max(normal_neighbours, 3), points_.size());
   std::vector<std::size_t> idx(k);
   std::vector<double> d2(k);
   const double r2 = normal_radius_m * normal_radius_m;
   for (std::size_t i = 0; i < points_.size(); ++i) {
+    if (only_nan && !normals_[i].hasNaN()) continue;
     const std::size_t found = tree_->index.knnSearch(points_[i].data(), k, idx.data(), d2.data());
     std::size_t n = 0;
     while (n < found && d2[n] <= r2) ++n;

@@ -25,7 +25,7 @@ struct OdometryParams {
   int local_map_max_scans = 20;
   double local_map_radius_m = 25.0;
   double local_map_voxel_m = 0.05;
-  double normal_radius_m = 0.3;
+  double normal_radius_m = 0.5;
   double map_update_distance_m = 0.2;  ///< insert the scan into the local map after this motion
   double map_update_angle_deg = 5.0;   ///< ... or this turn
   bool use_wheel_prior = true;         ///< false: ignore wheel increments, constant velocity

@@ -1,6 +1,7 @@
 // Bounded local map in the odom frame: the most recent inserted scans within a
 // radius of the robot, merged and voxel-decimated (oldest points kept, which
 // anchors the map as in KISS-ICP), with its MatchTarget rebuilt on insertion.
+// A point's normal is computed once, in the first merged map it joins, then kept.
 #pragma once
 
 #include <deque>
@@ -14,7 +15,7 @@ struct LocalMapLimits {
   int max_scans = 20;
   double radius_m = 25.0;
   double voxel_m = 0.05;
-  double normal_radius_m = 0.3;
+  double normal_radius_m = 0.5;
 };
 
 class LocalMap {
@@ -32,7 +33,10 @@ class LocalMap {
   struct Scan {
     common::Pose2 T_odom_base;
     Points2 points_odom;
+    std::vector<Eigen::Vector2d> normals_odom;
   };
+  std::shared_ptr<const MatchTarget> merge(const Eigen::Vector2d& centre);
+
   LocalMapLimits limits_;
   std::deque<Scan> scans_;
   std::shared_ptr<const MatchTarget> target_;

@@ -24,6 +24,10 @@ class MatchTarget {
   /// Normals come from the PCA of the `normal_neighbours` nearest points within
   /// `normal_radius_m`; a point whose neighbourhood is not line-like gets none.
   explicit MatchTarget(Points2 points, double normal_radius_m = 0.5, int normal_neighbours = 8);
+  /// With normals already known (one per point, zero = none), e.g. carried by a
+  /// local map; entries that are NaN are computed here as in the other constructor.
+  MatchTarget(Points2 points, std::vector<Eigen::Vector2d> normals, double normal_radius_m = 0.5,
+              int normal_neighbours = 8);
   ~MatchTarget();
   MatchTarget(const MatchTarget&) = delete;
   MatchTarget& operator=(const MatchTarget&) = delete;
@@ -33,6 +37,7 @@ class MatchTarget {
   bool empty() const { return points_.empty(); }
   /// Unit normal of point i (zero vector when it has none).
   const Eigen::Vector2d& normal(std::size_t i) const { return normals_[i]; }
+  const std::vector<Eigen::Vector2d>& normals() const { return normals_; }
   bool hasNormal(std::size_t i) const { return normals_[i].squaredNorm() > 0.5; }
 
   /// Nearest target point within max_distance_m.
@@ -42,6 +47,7 @@ class MatchTarget {
 
  private:
   struct Tree;
+  void computeNormals(double normal_radius_m, int normal_neighbours, bool only_nan);
   Points2 points_;
   std::vector<Eigen::Vector2d> normals_;
   std::unique_ptr<Tree> tree_;
