@@ -99,4 +99,20 @@ inline double ateRmse(const std::vector<common::Pose2>& est, const std::vector<c
   return std::sqrt(se / double(n));
 }
 
+struct Rpe {
+  double translation_m = 0, rotation_rad = 0;  ///< RMS over all pairs i, i+k
+};
+
+/// Relative pose error over `k` steps, RMS.
+inline Rpe rpe(const std::vector<common::Pose2>& est, const std::vector<common::Pose2>& gt, std::size_t k) {
+  double st = 0, sr = 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i + k < est.size(); ++i, ++n) {
+    const common::Pose2 d = common::between(common::between(gt[i], gt[i + k]), common::between(est[i], est[i + k]));
+    st += d.x * d.x + d.y * d.y;
+    sr += d.yaw * d.yaw;
+  }
+  return n ? Rpe{std::sqrt(st / double(n)), std::sqrt(sr / double(n))} : Rpe{};
+}
+
 }  // namespace slamnav::odometry::test
