@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
-#include <queue>
+#include <array>
+#include <cmath>
 
+#include "BucketQueue.h"
 #include "slamnav/planning/TraversalCost.h"
 
 namespace slamnav::planning {
@@ -25,22 +27,29 @@ std::string toString(PlanStatus s) {
 
 namespace {
 struct OpenEntry {
-  double f, g;
+  double f;
+  float g;  ///< only for tie-breaking: deeper nodes first among equal f
   std::uint32_t index;
-  bool operator<(const OpenEntry& o) const { return f > o.f || (f == o.f && g < o.g); }  // min-heap on f, deeper first
+  bool operator<(const OpenEntry& o) const { return f > o.f || (f == o.f && g < o.g); }  // min-heap on f
 };
 }  // namespace
 
+// Search state on a grid padded by one impassable cell on every side, so the
+// inner loop needs no bounds checks: padded index = (cy + 1) * (width + 2) + cx + 1.
 struct AStarPlanner::Workspace {
+  std::vector<double> factor;  ///< step-cost factor per cell, < 0 impassable
   std::vector<double> g;
   std::vector<std::uint32_t> stamp;  ///< == open_stamp: g valid; == open_stamp + 1: closed
   std::vector<std::uint8_t> parent_dir;
-  std::vector<OpenEntry> heap;
+  detail::BucketQueue<OpenEntry> open_list;
   std::uint32_t open_stamp = 0;
+  int stride = 0;
 
-  void prepare(std::size_t n) {
-    if (g.size() != n) {
-      g.assign(n, 0.0), stamp.assign(n, 0), parent_dir.assign(n, 0);
+  void prepare(const GridGeometry& geo) {
+    const std::size_t n = static_cast<std::size_t>(geo.width + 2) * (geo.height + 2);
+    if (g.size() != n || stride != geo.width + 2) {
+      stride = geo.width + 2;
+      factor.assign(n, -1.0), g.assign(n, 0.0), stamp.assign(n, 0), parent_dir.assign(n, 0);
       open_stamp = 0;
     }
     if (open_stamp >= std::numeric_limits<std::uint32_t>::max() - 4) {
@@ -48,8 +57,8 @@ struct AStarPlanner::Workspace {
       open_stamp = 0;
     }
     open_stamp += 2;
-    heap.clear();
   }
+  std::uint32_t padded(int cx, int cy) const { return static_cast<std::uint32_t>((cy + 1) * stride + cx + 1); }
 };
 
 AStarPlanner::AStarPlanner(const AStarParams& p) : p_(p), ws_(std::make_unique<Workspace>()) {}
@@ -58,29 +67,35 @@ AStarPlanner::AStarPlanner(AStarPlanner&&) noexcept = default;
 AStarPlanner& AStarPlanner::operator=(AStarPlanner&&) noexcept = default;
 
 namespace {
-// Step-cost factor of entering cell c, with the escape zone around an inscribed start.
-struct CellFactor {
-  const TraversalCost& tc;
-  const Costmap& map;
-  Eigen::Vector2i start;
-  int escape_r2;  ///< squared escape radius in cells; -1 = no escape zone
-  double operator()(int cx, int cy) const {
-    const std::uint8_t c = map.at(cx, cy);
-    if (c == cost::kInscribed && escape_r2 >= 0) {
-      const int dx = cx - start.x(), dy = cy - start.y();
-      if (dx * dx + dy * dy <= escape_r2) return tc.factor[cost::kMaxNonObstacle];
-    }
-    return tc.factor[c];
+// Fill the padded factor grid: the traversal LUT plus the escape zone, where
+// inscribed cells around an inscribed start cost like the dearest free cell.
+void fillFactors(const Costmap& map, const TraversalCost& tc, const Eigen::Vector2i& start, int escape_r2,
+                 std::vector<double>& factor, int stride) {
+  const GridGeometry& geo = map.geometry;
+  std::array<double, 256> lut;
+  for (int c = 0; c < 256; ++c) lut[c] = tc.factor[c];
+  for (int y = 0; y < geo.height; ++y) {
+    const std::uint8_t* row = &map.cells[geo.index(0, y)];
+    double* out = &factor[(y + 1) * stride + 1];
+    for (int x = 0; x < geo.width; ++x) out[x] = lut[row[x]];
   }
-};
+  if (escape_r2 < 0) return;
+  const int r = static_cast<int>(std::sqrt(double(escape_r2))) + 1;
+  for (int y = std::max(0, start.y() - r); y <= std::min(geo.height - 1, start.y() + r); ++y)
+    for (int x = std::max(0, start.x() - r); x <= std::min(geo.width - 1, start.x() + r); ++x) {
+      const int dx = x - start.x(), dy = y - start.y();
+      if (map.at(x, y) == cost::kInscribed && dx * dx + dy * dy <= escape_r2)
+        factor[(y + 1) * stride + x + 1] = lut[cost::kMaxNonObstacle];
+    }
+}
 
-PlanResult reconstruct(const Costmap& map, const std::vector<std::uint8_t>& parent_dir, const Eigen::Vector2i& start,
-                       const Eigen::Vector2i& goal) {
+PlanResult reconstruct(const Costmap& map, const std::vector<std::uint8_t>& parent_dir, int stride,
+                       const Eigen::Vector2i& start, const Eigen::Vector2i& goal) {
   PlanResult r;
   r.status = PlanStatus::Success;
   for (Eigen::Vector2i c = goal; c != start;) {
     r.cells.push_back(c);
-    const int d = parent_dir[map.geometry.index(c)];
+    const int d = parent_dir[(c.y() + 1) * stride + c.x() + 1];
     c -= Eigen::Vector2i(kNeighbourDx[d], kNeighbourDy[d]);
   }
   r.cells.push_back(start);
@@ -101,55 +116,62 @@ PlanResult AStarPlanner::plan(const Costmap& map, const Eigen::Vector2d& start_m
   const std::uint8_t start_cost = map.at(start.x(), start.y());
   if (start_cost == cost::kLethal) return fail.status = PlanStatus::StartOccupied, fail;
   if (!tc.passable(map.at(goal.x(), goal.y()))) return fail.status = PlanStatus::GoalOccupied, fail;
-  const int escape_cells = static_cast<int>(p_.start_escape_radius_m / geo.resolution_m);
-  const CellFactor factor{tc, map, start, start_cost == cost::kInscribed ? escape_cells * escape_cells : -1};
+  const int escape = static_cast<int>(p_.start_escape_radius_m / geo.resolution_m);
 
   Workspace& ws = *ws_;
-  ws.prepare(geo.cellCount());
+  ws.prepare(geo);
+  fillFactors(map, tc, start, start_cost == cost::kInscribed ? escape * escape : -1, ws.factor, ws.stride);
+  const SearchOutcome out = search(ws.padded(start.x(), start.y()), ws.padded(goal.x(), goal.y()), goal);
+  if (out.status != PlanStatus::Success) return fail.status = out.status, fail.expansions = out.expansions, fail;
+  PlanResult r = reconstruct(map, ws.parent_dir, ws.stride, start, goal);
+  r.cost = out.cost, r.expansions = out.expansions;
+  return r;
+}
+
+AStarPlanner::SearchOutcome AStarPlanner::search(std::uint32_t s, std::uint32_t goal_index,
+                                                 const Eigen::Vector2i& goal) {
+  Workspace& ws = *ws_;
+  const int stride = ws.stride;
   const std::uint32_t open = ws.open_stamp, closed = open + 1;
-  const auto h = [&](int cx, int cy) { return octileDistance(goal.x() - cx, goal.y() - cy); };
+  const std::array<int, 8> offset = {1, -1, stride, -stride, stride + 1, stride - 1, -stride + 1, -stride - 1};
+  const auto h = [&](std::uint32_t i) {
+    return octileDistance(goal.x() + 1 - int(i % stride), goal.y() + 1 - int(i / stride));
+  };
   const auto t0 = std::chrono::steady_clock::now();
-  const std::size_t s = geo.index(start), gi = geo.index(goal);
   ws.g[s] = 0, ws.stamp[s] = open;
-  ws.heap.push_back({h(start.x(), start.y()), 0.0, static_cast<std::uint32_t>(s)});
+  // Largest f increase of one step: the dearest diagonal plus the heuristic's change.
+  ws.open_list.reset(0.05, kSqrt2 * (1.0 + p_.cost_weight) + kSqrt2);
+  ws.open_list.push({h(s), 0.0f, s});
   std::uint64_t expansions = 0;
-  while (!ws.heap.empty()) {
-    std::pop_heap(ws.heap.begin(), ws.heap.end());
-    const OpenEntry e = ws.heap.back();
-    ws.heap.pop_back();
-    if (ws.stamp[e.index] == closed || e.g > ws.g[e.index]) continue;  // stale entry
-    ws.stamp[e.index] = closed;
-    if (e.index == gi) {
-      PlanResult r = reconstruct(map, ws.parent_dir, start, goal);
-      r.cost = e.g, r.expansions = expansions;
-      return r;
-    }
-    if (++expansions % 1024 == 0 || (p_.max_expansions && expansions >= p_.max_expansions)) {
+  while (!ws.open_list.empty()) {
+    const std::uint32_t i = ws.open_list.pop().index;
+    if (ws.stamp[i] == closed) continue;  // stale: a consistent heuristic closes each node at its best g
+    ws.stamp[i] = closed;
+    if (i == goal_index) return {PlanStatus::Success, ws.g[i], expansions};
+    if ((++expansions & 1023) == 0 || expansions == p_.max_expansions) {
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      if ((p_.max_expansions && expansions >= p_.max_expansions) || (p_.timeout_ms > 0 && ms > p_.timeout_ms)) {
-        fail.status = PlanStatus::TimedOut, fail.expansions = expansions;
-        return fail;
-      }
+      if (expansions == p_.max_expansions || (p_.timeout_ms > 0 && ms > p_.timeout_ms))
+        return {PlanStatus::TimedOut, 0.0, expansions};
     }
-    const int cx = static_cast<int>(e.index % geo.width), cy = static_cast<int>(e.index / geo.width);
+    const double gi = ws.g[i];
+    std::array<double, 8> f;
+    for (int d = 0; d < 8; ++d) f[d] = ws.factor[i + offset[d]];
+    // No corner cutting: a diagonal needs both adjacent axis cells passable.
+    f[4] = (f[0] < 0 || f[2] < 0) ? -1.0 : f[4];
+    f[5] = (f[1] < 0 || f[2] < 0) ? -1.0 : f[5];
+    f[6] = (f[0] < 0 || f[3] < 0) ? -1.0 : f[6];
+    f[7] = (f[1] < 0 || f[3] < 0) ? -1.0 : f[7];
     for (int d = 0; d < 8; ++d) {
-      const int nx = cx + kNeighbourDx[d], ny = cy + kNeighbourDy[d];
-      if (!geo.inBounds(nx, ny)) continue;
-      const double f = factor(nx, ny);
-      if (f < 0) continue;
-      const bool diagonal = d >= 4;
-      if (diagonal && (factor(nx, cy) < 0 || factor(cx, ny) < 0)) continue;  // no corner cutting
-      const std::size_t n = geo.index(nx, ny);
+      if (f[d] < 0) continue;
+      const std::uint32_t n = i + offset[d];
       if (ws.stamp[n] == closed) continue;
-      const double ng = e.g + (diagonal ? kSqrt2 : 1.0) * f;
+      const double ng = gi + (d >= 4 ? kSqrt2 : 1.0) * f[d];
       if (ws.stamp[n] == open && ng >= ws.g[n]) continue;
       ws.g[n] = ng, ws.stamp[n] = open, ws.parent_dir[n] = static_cast<std::uint8_t>(d);
-      ws.heap.push_back({ng + h(nx, ny), ng, static_cast<std::uint32_t>(n)});
-      std::push_heap(ws.heap.begin(), ws.heap.end());
+      ws.open_list.push({ng + h(n), static_cast<float>(ng), n});
     }
   }
-  fail.status = PlanStatus::NoPath, fail.expansions = expansions;
-  return fail;
+  return {PlanStatus::NoPath, 0.0, expansions};
 }
 
 }  // namespace slamnav::planning

@@ -17,7 +17,7 @@ namespace slamnav::planning {
 struct AStarParams {
   double cost_weight = 3.0;          ///< 0 = shortest path; higher keeps to corridor centres
   bool allow_unknown = false;        ///< plan through unknown cells
-  double timeout_ms = 2000.0;        ///< wall-clock budget of one search (0 = none)
+  double timeout_ms = 5000.0;        ///< wall-clock budget of one search (0 = none)
   std::uint64_t max_expansions = 0;  ///< deterministic budget (0 = none)
   double start_escape_radius_m = 0.5;  ///< how far from the start inscribed cells may be crossed
 
@@ -59,6 +59,12 @@ class AStarPlanner {
 
  private:
   struct Workspace;
+  struct SearchOutcome {
+    PlanStatus status;
+    double cost;
+    std::uint64_t expansions;
+  };
+  SearchOutcome search(std::uint32_t start_index, std::uint32_t goal_index, const Eigen::Vector2i& goal);
   AStarParams p_;
   std::unique_ptr<Workspace> ws_;
 };

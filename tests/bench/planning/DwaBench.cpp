@@ -1,0 +1,4 @@
+#include "DwaBench.h"
+namespace slamnav::bench {
+std::string runDwaBench() { return "(DWA bench pending)\n"; }
+}
