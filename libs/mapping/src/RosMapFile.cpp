@@ -1,5 +1,6 @@
 #include "slamnav/mapping/RosMapFile.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <mrpt/maps/COccupancyGridMap2D.h>
@@ -78,6 +79,29 @@ float cellValue(uchar pixel, const detail::RosMapYaml& y) {
 }
 }  // namespace
 
+namespace {
+// MRPT grid cells sit on multiples of the resolution (setSize snaps the bounds),
+// so the image is sampled at the centre of every lattice cell: an origin off the
+// lattice is kept to within half a cell per cell instead of shifting the map.
+std::shared_ptr<mrpt::maps::COccupancyGridMap2D> gridFromImage(const cv::Mat& img, const detail::RosMapYaml& y) {
+  const double res = y.resolution, x0 = y.origin[0], y0 = y.origin[1];
+  auto lattice = [&](double v, bool up) { return res * (up ? std::ceil(v / res - 1e-6) : std::floor(v / res + 1e-6)); };
+  auto grid = std::make_shared<mrpt::maps::COccupancyGridMap2D>(
+      float(lattice(x0, false)), float(lattice(x0 + img.cols * res, true)), float(lattice(y0, false)),
+      float(lattice(y0 + img.rows * res, true)), float(res));
+  for (int cy = 0; cy < int(grid->getSizeY()); ++cy) {
+    const int row = img.rows - 1 - int(std::floor((grid->idx2y(cy) - y0) / res));  // row 0 is the top
+    if (row < 0 || row >= img.rows) continue;
+    const uchar* pixels = img.ptr<uchar>(row);
+    for (int cx = 0; cx < int(grid->getSizeX()); ++cx) {
+      const int col = int(std::floor((grid->idx2x(cx) - x0) / res));
+      if (col >= 0 && col < img.cols) grid->setCell(cx, cy, cellValue(pixels[col], y));
+    }
+  }
+  return grid;
+}
+}  // namespace
+
 std::shared_ptr<mrpt::maps::COccupancyGridMap2D> readRosMap(const std::string& yaml_path) {
   const detail::RosMapYaml y = detail::parseRosMapYaml(readText(yaml_path), yaml_path);
   fs::path image = y.image;
@@ -86,17 +110,7 @@ std::shared_ptr<mrpt::maps::COccupancyGridMap2D> readRosMap(const std::string& y
   if (raw.empty())
     throw InputError(yaml_path, InputError::kNoRecord, "key 'image': cannot read '" + image.string() + "'");
   const cv::Mat img = grey(raw, image.string());
-  const double res = y.resolution;
-  auto grid = std::make_shared<mrpt::maps::COccupancyGridMap2D>(
-      float(y.origin[0]), float(y.origin[0] + img.cols * res), float(y.origin[1]),
-      float(y.origin[1] + img.rows * res), float(res));
-  if (int(grid->getSizeX()) != img.cols || int(grid->getSizeY()) != img.rows)
-    throw InputError(yaml_path, InputError::kNoRecord, "key 'resolution': grid size does not match the image");
-  for (int r = 0; r < img.rows; ++r) {
-    const uchar* row = img.ptr<uchar>(r);
-    for (int cx = 0; cx < img.cols; ++cx) grid->setCell(cx, img.rows - 1 - r, cellValue(row[cx], y));
-  }
-  return grid;
+  return gridFromImage(img, y);
 }
 
 }  // namespace slamnav::mapping

@@ -64,6 +64,26 @@ TEST(PriorMap, RosYamlGeometryAndRowFlip) {
   EXPECT_NEAR(g->getPos(0.75f, 2.75f), 0.5, 0.02);   // 128 is unknown in trinary mode
 }
 
+TEST(PriorMap, OriginOffTheResolutionLatticeIsResampledNotShifted) {
+  // MRPT snaps grid bounds to multiples of the resolution; every image pixel
+  // centre must still land in a cell of the pixel's class.
+  std::string y = kGood;
+  y.replace(y.find("origin: [-1.0, 2.0, 0.0]"), 24, "origin: [-1.03, 2.01, 0.0]");
+  const auto g = mapping::loadPriorMap(writeYaml("offset.yaml", y));
+  EXPECT_LE(g->getXMin(), -1.03 + 1e-6);
+  EXPECT_GT(g->getXMin(), -1.03 - 0.5);
+  EXPECT_GE(g->getYMax(), 2.01 + 1.5 - 1e-6);
+  const cv::Mat img = cv::imread(dir() + "/m.png", cv::IMREAD_GRAYSCALE);
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 4; ++col) {
+      const float x = float(-1.03 + (col + 0.5) * 0.5), yy = float(2.01 + (3 - row - 0.5) * 0.5);
+      const uchar px = img.at<uchar>(row, col);
+      const float p = g->getPos(x, yy);
+      const float expected = px == 0 ? 0.0f : px == 254 ? 1.0f : 0.5f;
+      EXPECT_NEAR(p, expected, 0.1) << row << "," << col;
+    }
+}
+
 TEST(PriorMap, ScaleModeAndNegate) {
   const auto scale = mapping::loadPriorMap(writeYaml("scale.yaml", std::string(kGood) + "mode: scale\n"));
   const double p = scale->getPos(0.75f, 2.75f);  // pixel 128: occ 0.498
