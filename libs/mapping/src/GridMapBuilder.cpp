@@ -1,12 +1,14 @@
 #include "slamnav/mapping/GridMapBuilder.h"
 
 #include <cassert>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
 
 #include "MrptConversions.h"
+#include "slamnav/common/Error.h"
 
 namespace slamnav::mapping {
 
@@ -94,6 +96,15 @@ std::shared_ptr<COccupancyGridMap2D> buildGridMap(const std::vector<PosedScan>& 
   const auto b = params.fit_bounds_to_scans
                      ? scanBounds(scans, params.max_insertion_range_m, params.bounds_margin_m)
                      : std::array<double, 4>{params.x_min_m, params.x_max_m, params.y_min_m, params.y_max_m};
+  const double cells = (b[1] - b[0]) * (b[3] - b[2]) / (params.resolution_m * params.resolution_m);
+  if (cells > params.max_grid_cells) {
+    char why[256];
+    std::snprintf(why, sizeof why,
+                  "grid map of %.0f x %.0f m at %.3f m would have %.3g cells, more than max_grid_cells = %.3g "
+                  "(diverged poses?)",
+                  b[1] - b[0], b[3] - b[2], params.resolution_m, cells, params.max_grid_cells);
+    throw common::Error(why);
+  }
   GridMapBuilder builder(params, b[0], b[1], b[2], b[3]);
   for (const auto& s : scans) builder.insert(s);
   return builder.grid();

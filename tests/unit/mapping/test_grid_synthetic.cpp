@@ -9,7 +9,9 @@
 
 #include "slamnav/mapping/GridMapBuilder.h"
 #include "slamnav/mapping/GridMapStats.h"
+#include "slamnav/mapping/MappingConfig.h"
 #include "slamnav/mapping/PointMapBuilder.h"
+#include "slamnav/common/Error.h"
 
 using namespace slamnav;
 using common::Pose2;
@@ -122,4 +124,41 @@ TEST(GridSynthetic, IncrementalBuilderGrowsAndPointMapHoldsEndpoints) {
     EXPECT_NEAR(x, expected[i].x(), 1e-3);
     EXPECT_NEAR(y, expected[i].y(), 1e-3);
   }
+}
+
+TEST(GridSynthetic, DivergedPosesAreRefusedNotAllocated) {
+  mapping::GridMapParams p;
+  const std::vector<mapping::PosedScan> scans = {simulate(Pose2(0, 0, 0)), simulate(Pose2(0, 0, 0))};
+  auto far = scans;
+  far[1].T_map_base = Pose2(1e6, 1e6, 0);
+  try {
+    mapping::buildGridMap(far, p);
+    FAIL();
+  } catch (const common::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("max_grid_cells"), std::string::npos) << e.what();
+  }
+}
+
+TEST(GridSynthetic, ConfigSectionsAreStrict) {
+  config::Loader ok(config::IniFile::fromString(
+      "[grid_map]\nresolution_m = 0.1\nlikelihood_method = ray_tracing\n[map_output]\nwrite_scene = false\n", "m.ini"));
+  const auto cfg = mapping::loadMappingConfig(ok);
+  ok.finish();
+  EXPECT_DOUBLE_EQ(cfg.grid.resolution_m, 0.1);
+  EXPECT_FALSE(cfg.output.write_scene);
+  auto errorOf = [](const std::string& text) {
+    try {
+      config::Loader l(config::IniFile::fromString(text, "m.ini"));
+      mapping::loadMappingConfig(l);
+      l.finish();
+    } catch (const common::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(errorOf("[grid_map]\nresolution = 0.1\n").find("did you mean 'resolution_m'"), std::string::npos);
+  EXPECT_NE(errorOf("[grid_map]\nlikelihood_method = thrun\n").find("likelihood_method"), std::string::npos);
+  EXPECT_NE(errorOf("[grid_map]\nfit_bounds_to_scans = false\nx_min_m = 5\nx_max_m = 1\n").find("bounds are empty"),
+            std::string::npos);
+  EXPECT_NE(errorOf("[map_output]\nfree_thresh = 0.7\n").find("free_thresh"), std::string::npos);
 }

@@ -43,7 +43,8 @@ class GridMapBuilder {
 std::array<double, 4> scanBounds(const std::vector<PosedScan>& scans, double max_range_m, double margin_m);
 
 /// Build a grid from all scans (sized to their endpoints when
-/// params.fit_bounds_to_scans).
+/// params.fit_bounds_to_scans). Throws common::Error when the grid would exceed
+/// params.max_grid_cells.
 std::shared_ptr<mrpt::maps::COccupancyGridMap2D> buildGridMap(const std::vector<PosedScan>& scans,
                                                               const GridMapParams& params);
 

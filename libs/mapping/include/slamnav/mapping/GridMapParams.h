@@ -15,6 +15,7 @@ struct GridMapParams {
   double bounds_margin_m = 2.0;
   double x_min_m = -10, x_max_m = 10, y_min_m = -10, y_max_m = 10;
 
+  double max_grid_cells = 100e6;  ///< refuse larger grids (diverged poses), 1 byte per cell
   double max_insertion_range_m = 30.0;
   double occupied_update_certainty = 0.65;  ///< (0.5, 1): strength of one hit
   double free_update_certainty = 0.55;      ///< weaker than a hit, keeps thin walls (0 = as occupied)
@@ -38,6 +39,8 @@ struct GridMapParams {
     v.field("x_max_m", x_max_m, "initial bounds (when not fitted)");
     v.field("y_min_m", y_min_m, "initial bounds (when not fitted)");
     v.field("y_max_m", y_max_m, "initial bounds (when not fitted)");
+    v.field("max_grid_cells", max_grid_cells, "refuse to build a larger grid (e.g. diverged poses)",
+            config::positive());
     v.field("max_insertion_range_m", max_insertion_range_m, "beams are inserted up to this range", config::positive());
     v.field("occupied_update_certainty", occupied_update_certainty, "Bayesian update of a hit",
             {0.5, 1.0, true, false});
