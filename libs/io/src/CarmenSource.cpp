@@ -5,6 +5,7 @@
 #include <mrpt/obs/CObservationOdometry.h>
 #include <mrpt/poses/CPose3D.h>
 
+#include <cctype>
 #include <cmath>
 #include <map>
 
@@ -57,6 +58,16 @@ SourceMeasurement odomMeasurement(const CarmenOdom& odom, std::size_t line) {
   return adaptObservation(o, line);
 }
 
+/// CARMEN message names are short upper-case identifiers (SYNC, TRUEPOS, NMEAGGA, ...).
+bool looksLikeMessageName(const std::string& t) {
+  if (t.empty() || t.size() > 32) return false;
+  for (const char c : t)
+    if (!(std::isupper(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '_' ||
+          c == '-'))
+      return false;
+  return true;
+}
+
 class CarmenSource : public RecordSource {
  public:
   CarmenSource(const std::string& path, const CarmenParams& params) : reader_(path), params_(params) {}
@@ -81,7 +92,7 @@ class CarmenSource : public RecordSource {
     } else if (auto* p = std::get_if<CarmenParam>(&parsed)) {
       log_params_[p->name] = p->value;
     } else if (auto* u = std::get_if<CarmenUnknown>(&parsed)) {
-      report.unknown_lines[u->type]++;
+      report.unknown_lines[looksLikeMessageName(u->type) ? u->type : "(not a CARMEN message)"]++;
     }
     return out;
   }

@@ -59,6 +59,7 @@ void scanStats(LabelStats& s, const mrpt::obs::CObservation& obs) {
   s.fov_deg = s.resolution_deg * static_cast<double>(n);
   s.max_range_m = scan->maxRange;
   s.right_to_left = scan->rightToLeft;
+  for (std::size_t i = 0; i < n; ++i) s.sum_valid_rays += scan->getScanRangeValidity(i) ? 1 : 0;
 }
 
 }  // namespace

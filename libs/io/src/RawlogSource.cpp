@@ -45,9 +45,16 @@ class CountingStream : public mrpt::io::CStream {
 class RawlogSource : public RecordSource {
  public:
   explicit RawlogSource(const std::string& path) : path_(path), counting_(file_), archive_(counting_) {
+    using common::InputError;
     struct stat st {};
-    if (::stat(path.c_str(), &st) != 0) throw common::InputError(path, common::InputError::kNoRecord, "no such file");
-    if (!file_.open(path)) throw common::InputError(path, common::InputError::kNoRecord, "cannot open for reading");
+    if (::stat(path.c_str(), &st) != 0) throw InputError(path, InputError::kNoRecord, "no such file");
+    if (S_ISDIR(st.st_mode)) throw InputError(path, InputError::kNoRecord, "is a directory, not a file");
+    bool opened = false;
+    try {
+      opened = file_.open(path);
+    } catch (const std::exception&) {
+    }
+    if (!opened) throw InputError(path, InputError::kNoRecord, "cannot open for reading");
     total_ = file_.getTotalBytesCount();
   }
 
@@ -93,13 +100,20 @@ class RawlogSource : public RecordSource {
       if (counting_.consumed() == before) return nullptr;  // clean end between records
       throw common::TruncatedInputError(path_, record_, "file ends in the middle of this record");
     } catch (const std::exception& e) {
+      if (file_.checkEOF())
+        throw common::TruncatedInputError(path_, record_, "file ends in the middle of this record (truncated?)");
       throw common::TruncatedInputError(path_, record_, std::string("corrupt record: ") + firstLine(e.what()));
     }
   }
 
+  /// The useful line of an MRPT exception text ("==== MRPT exception ====\nMessage: ...").
   static std::string firstLine(const std::string& s) {
-    const auto nl = s.find('\n');
-    return nl == std::string::npos ? s : s.substr(0, nl);
+    std::string t = s;
+    if (const auto m = t.find("Message:"); m != std::string::npos) t = t.substr(m + 8);
+    t.erase(0, t.find_first_not_of(" \t\n"));
+    const auto nl = t.find('\n');
+    t = nl == std::string::npos ? t : t.substr(0, nl);
+    return t.empty() ? "unreadable serialized object" : t;
   }
 
   /// Keep the 2D odometry increment; it is delivered with the next sensory frame.

@@ -41,7 +41,8 @@ void labelText(std::ostringstream& o, const LabelStats& s) {
     if (s.kind == SensorKind::Scan2D)
       o << ", fov " << fmt("%.2f", s.fov_deg) << " deg (rays x " << fmt("%.3f", s.resolution_deg)
         << " deg; first to last ray " << fmt("%.2f", s.aperture_deg) << ", " << (s.right_to_left ? "CCW" : "CW")
-        << "), max range " << fmt("%.2f", s.max_range_m) << " m";
+        << "), max range " << fmt("%.2f", s.max_range_m) << " m, " << fmt("%.1f", 100 * s.validRayFraction())
+        << " % of rays valid";
     if (s.invalid_values) o << ", " << s.invalid_values << " NaN/inf filtered";
     o << "\n";
   }
@@ -67,6 +68,7 @@ void labelJson(JsonWriter& j, const LabelStats& s) {
   if (s.kind == SensorKind::Scan2D && s.delivered > 0) {
     j.value("fov_deg", s.fov_deg).value("aperture_deg", s.aperture_deg).value("resolution_deg", s.resolution_deg);
     j.value("max_range_m", s.max_range_m).value("right_to_left", s.right_to_left);
+    j.value("valid_ray_fraction", s.validRayFraction());
   }
   const PoseXyzYpr p = toXyzYpr(s.T_base_sensor);
   j.beginObject("T_base_sensor").value("x_m", p.x_m).value("y_m", p.y_m).value("z_m", p.z_m);

@@ -5,10 +5,12 @@
 #include <mrpt/obs/CObservation2DRangeScan.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 
+#include "slamnav/common/Error.h"
 #include "slamnav/io/CloudPoints.h"
 #include "slamnav/io/MeasurementStream.h"
 
@@ -122,4 +124,24 @@ TEST(RealLogs, GnssAndOtherClassesAreTypedAndCounted) {
   EXPECT_EQ(gnss, 691u);
   EXPECT_EQ(s.report().other_classes.at("mrpt::obs::CObservationComment"), 1u);
   EXPECT_EQ(s.report().find("GPS_RTK_REAR")->delivered, 77u);
+}
+
+TEST(RealLogs, FormatComesFromTheContentNotTheName) {
+  const std::string misnamed = (std::filesystem::temp_directory_path() / "slamnav_io_misnamed.clf").string();
+  std::filesystem::copy_file(kMrpt + "/localization_demo.rawlog", misnamed,
+                             std::filesystem::copy_options::overwrite_existing);
+  io::MeasurementStream s(misnamed, io::IngestParams{});
+  const Collected c = collect(s);
+  EXPECT_EQ(c.scans.size(), 37u);
+  EXPECT_EQ(s.report().format, "rawlog (actions/sensory frames)");
+}
+
+TEST(RealLogs, DirectoryIsATypedError) {
+  const auto dir = std::filesystem::temp_directory_path();
+  try {
+    io::MeasurementStream s(dir.string(), io::IngestParams{});
+    FAIL();
+  } catch (const common::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("directory"), std::string::npos) << e.what();
+  }
 }

@@ -33,6 +33,7 @@ struct LabelStats {
   // Scans and clouds
   std::size_t min_points = std::numeric_limits<std::size_t>::max(), max_points = 0;
   double sum_points = 0;              ///< rays (2D) or points (3D), for the mean
+  double sum_valid_rays = 0;          ///< 2D: rays marked valid (a return within range)
   std::size_t invalid_values = 0;     ///< NaN/inf ranges (2D) filtered as invalid
   double aperture_deg = 0;            ///< 2D: first to last ray (MRPT aperture)
   double resolution_deg = 0;          ///< 2D: beam spacing
@@ -45,6 +46,7 @@ struct LabelStats {
   double spanSeconds() const { return delivered > 1 ? last_s - first_s : 0.0; }
   double rateHz() const { return spanSeconds() > 0 ? (delivered - 1) / spanSeconds() : 0.0; }
   double meanPoints() const { return delivered > 0 ? sum_points / delivered : 0.0; }
+  double validRayFraction() const { return sum_points > 0 ? sum_valid_rays / sum_points : 0.0; }
 };
 
 struct ImuAssociationStats {
