@@ -17,8 +17,13 @@ std::optional<double> numericParam(const std::map<std::string, std::string>& par
   return v;
 }
 
-/// "front" for FLASER/ROBOTLASER1, "rear" for RLASER: the CARMEN parameter prefix.
-std::string side(const CarmenLaser& laser) { return laser.type == "RLASER" ? "rear" : "front"; }
+/// "front" for FLASER/ROBOTLASER1/RAWLASER1, "rear" for RLASER/RAWLASER2: the CARMEN parameter prefix
+/// (laser 1 is the front laser, laser 2 the rear one); RAWLASER3/4 have no mount parameters.
+std::string side(const CarmenLaser& laser) {
+  if (laser.type == "RLASER" || laser.type == "RAWLASER2") return "rear";
+  if (laser.type == "RAWLASER3" || laser.type == "RAWLASER4") return "none";
+  return "front";
+}
 
 double resolutionRad(const CarmenLaser& laser, const CarmenParams& params,
                      const std::map<std::string, std::string>& log_params) {

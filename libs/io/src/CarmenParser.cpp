@@ -98,9 +98,9 @@ CarmenLaser parseOldLaser(Cursor& c, const std::string& type) {
   return l;
 }
 
-CarmenLaser parseRobotLaser(Cursor& c) {
-  CarmenLaser l;
-  l.type = "ROBOTLASER1";
+/// laser_type start_angle fov angular_resolution maximum_range accuracy remission_mode
+/// num_readings [ranges] num_remissions [remissions]: the head of ROBOTLASER1 and RAWLASERn.
+void parseLaserConfigAndRanges(Cursor& c, CarmenLaser& l) {
   c.integer("laser_type", -1000, 1000);
   l.start_angle_rad = c.finite("start_angle");
   l.fov_rad = c.finite("field_of_view");
@@ -112,11 +112,27 @@ CarmenLaser parseRobotLaser(Cursor& c) {
   l.ranges = c.ranges(n);
   const long nr = c.integer("num_remissions", 0, kMaxBeams);
   for (long i = 0; i < nr; ++i) c.number("remission");
+  if (!(*l.resolution_rad > 0)) c.fail("angular_resolution must be > 0");
+}
+
+CarmenLaser parseRobotLaser(Cursor& c) {
+  CarmenLaser l;
+  l.type = "ROBOTLASER1";
+  parseLaserConfigAndRanges(c, l);
   l.laser_pose = c.pose("laser pose");
   l.robot_pose = c.pose("robot pose");
   for (const char* f : {"tv", "rv", "forward_safety_dist", "side_safety_dist", "turn_axis"}) c.number(f);
   readTrailer(c, l);
-  if (!(*l.resolution_rad > 0)) c.fail("angular_resolution must be > 0");
+  return l;
+}
+
+/// RAWLASER1..4: the laser alone, no poses.
+CarmenLaser parseRawLaser(Cursor& c, const std::string& type) {
+  CarmenLaser l;
+  l.type = type;
+  l.has_poses = false;
+  parseLaserConfigAndRanges(c, l);
+  readTrailer(c, l);
   return l;
 }
 
@@ -139,13 +155,15 @@ CarmenLine parseCarmenLine(const std::string& line) {
   std::size_t e = b;
   while (e < line.size() && !std::isspace(static_cast<unsigned char>(line[e]))) ++e;
   const std::string type = line.substr(b, e - b);
-  const bool known = type == "FLASER" || type == "RLASER" || type == "ROBOTLASER1" || type == "ODOM" ||
+  const bool raw_laser = type.size() == 9 && type.compare(0, 8, "RAWLASER") == 0 && type[8] >= '1' && type[8] <= '4';
+  const bool known = type == "FLASER" || type == "RLASER" || type == "ROBOTLASER1" || raw_laser || type == "ODOM" ||
                      type == "PARAM";
   if (!known) return CarmenUnknown{type};
   Cursor c(line, type);
   c.word();  // the type itself
   if (type == "FLASER" || type == "RLASER") return parseOldLaser(c, type);
   if (type == "ROBOTLASER1") return parseRobotLaser(c);
+  if (raw_laser) return parseRawLaser(c, type);
   if (type == "ODOM") return parseOdom(c);
   CarmenParam p;
   p.name = c.word();

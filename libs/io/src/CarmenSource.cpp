@@ -43,7 +43,7 @@ SourceMeasurement laserMeasurement(const CarmenLaser& laser, const CarmenScanGeo
   }
   SourceMeasurement s = adaptObservation(scan, line);
   s.invalid_values = invalid;
-  s.m.odometry = laser.robot_pose;
+  if (laser.has_poses) s.m.odometry = laser.robot_pose;
   return s;
 }
 

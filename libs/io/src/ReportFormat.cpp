@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <sstream>
 
 #include "JsonWriter.h"
@@ -87,6 +88,12 @@ void issuesJson(JsonWriter& j, const StreamReport& r) {
   j.endArray();
 }
 
+std::map<std::string, std::size_t> deliveredByKind(const StreamReport& r) {
+  std::map<std::string, std::size_t> n;
+  for (const auto& s : r.labels) n[sensorKindName(s.kind)] += s.delivered;
+  return n;
+}
+
 }  // namespace
 
 PoseXyzYpr toXyzYpr(const Eigen::Isometry3d& T) {
@@ -103,6 +110,9 @@ std::string reportToText(const StreamReport& r) {
   o << r.file << ": " << r.format << ", " << r.records << " records, " << r.delivered()
     << " measurements delivered, " << (r.complete ? "complete" : "STOPPED: " + r.stop_reason) << "\n\n";
   for (const auto& s : r.labels) labelText(o, s);
+  o << "\ntotals:";
+  for (const auto& [kind, n] : deliveredByKind(r)) o << " " << kind << " " << n;
+  o << "\n";
   if (!r.other_classes.empty()) {
     o << "\nother classes (counted, delivered as kind 'other' when observations):";
     for (const auto& [c, n] : r.other_classes) o << " " << c << " x" << n;
@@ -133,7 +143,9 @@ std::string reportToJson(const StreamReport& r) {
   JsonWriter j;
   j.beginObject().value("file", r.file).value("format", r.format).value("records", r.records);
   j.value("delivered", r.delivered()).value("complete", r.complete).value("stop_reason", r.stop_reason);
-  j.beginArray("sensors");
+  j.beginObject("delivered_by_kind");
+  for (const auto& [kind, n] : deliveredByKind(r)) j.value(kind.c_str(), n);
+  j.endObject().beginArray("sensors");
   for (const auto& s : r.labels) labelJson(j, s);
   j.endArray();
   j.beginObject("other_classes");

@@ -84,3 +84,14 @@ TEST(CarmenParser, MalformedKnownLinesSayWhichField) {
   EXPECT_NE(problem("PARAM lonely").find("PARAM"), std::string::npos);
   EXPECT_NE(problem("FLASER 2 1 2 0 0 0 0 0 0 nan").find("not finite"), std::string::npos);
 }
+
+TEST(CarmenParser, RawLaserHasGeometryButNoPoses) {
+  const auto line = parseCarmenLine("RAWLASER1 0 -1.5708 3.1416 0.0174 50.0 0.01 0 3 1 2 3 0 42.5 host 1.0");
+  const auto* l = std::get_if<CarmenLaser>(&line);
+  ASSERT_NE(l, nullptr);
+  EXPECT_EQ(l->type, "RAWLASER1");
+  EXPECT_FALSE(l->has_poses);
+  EXPECT_EQ(l->ranges.size(), 3u);
+  EXPECT_DOUBLE_EQ(l->stamp_s, 42.5);
+  EXPECT_TRUE(std::holds_alternative<CarmenUnknown>(parseCarmenLine("RAWLASER7 0 0")));
+}

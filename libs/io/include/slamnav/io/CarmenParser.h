@@ -1,4 +1,4 @@
-// CARMEN log lines (FLASER, RLASER, ROBOTLASER1, ODOM, PARAM) parsed into
+// CARMEN log lines (FLASER, RLASER, ROBOTLASER1, RAWLASER1-4, ODOM, PARAM) parsed into
 // plain values. Pure: one line of text in, one record out. Our own reader
 // because MRPT's carmen_log_parse_line loses the stamps (see MRPT-NOTES).
 #pragma once
@@ -20,10 +20,11 @@ class CarmenSyntaxError : public std::runtime_error {
 };
 
 struct CarmenLaser {
-  std::string type;          ///< "FLASER" | "RLASER" | "ROBOTLASER1"
+  std::string type;          ///< "FLASER" | "RLASER" | "ROBOTLASER1" | "RAWLASER1".."RAWLASER4"
   std::vector<float> ranges; ///< metres, as written (NaN/inf kept; the converter filters)
-  // Only ROBOTLASER1 carries its geometry:
+  // Only ROBOTLASER1 and RAWLASERn carry their geometry:
   std::optional<double> start_angle_rad, fov_rad, resolution_rad, max_range_m;
+  bool has_poses = true;     ///< false for RAWLASERn (laser only)
   common::Pose2 laser_pose;  ///< pose of the laser in the log's world frame
   common::Pose2 robot_pose;  ///< odometry pose of the robot (odom_x odom_y odom_theta)
   double stamp_s = 0;        ///< ipc_timestamp: the field right after the poses
@@ -54,7 +55,7 @@ struct CarmenBlank {};
 using CarmenLine = std::variant<CarmenBlank, CarmenLaser, CarmenOdom, CarmenParam, CarmenUnknown>;
 
 /// Parse one line (without its newline). Throws CarmenSyntaxError for a
-/// FLASER/RLASER/ROBOTLASER1/ODOM/PARAM line that does not parse.
+/// FLASER/RLASER/ROBOTLASER1/RAWLASERn/ODOM/PARAM line that does not parse.
 CarmenLine parseCarmenLine(const std::string& line);
 
 }  // namespace slamnav::io
