@@ -25,7 +25,10 @@ struct MatcherParams {
   double max_correction_deg = 45.0;
   double ndt_cell_m = 1.0;
   double hybrid_rotation_window_deg = 5.0;
-  double degeneracy_eigen_ratio = 0.02;  ///< 0 disables; eigenvalue / largest (scaled Hessian)
+  /// 0 disables; eigenvalue / largest of the scaled point-to-line Hessian. Real
+  /// ACES/Intel corridors sit at 1e-3..5e-3 and are still better matched than
+  /// left to wheel odometry; an open-ended corridor is ~1e-9.
+  double degeneracy_eigen_ratio = 1e-3;
   double min_residual_sigma_m = 0.01;   ///< floor of the residual std used to scale the information
 
   template <class V>
