@@ -28,7 +28,7 @@ bool isRawlogName(const std::string& p) {
 }
 
 int runConvert(const app::Args& raw) {
-  const auto args = raw.parse({"from", "to", "labels", "config"}, {"no-scan-odometry", "quiet"});
+  const auto args = raw.parse({"from", "to", "labels", "config"}, {"no-scan-odometry", "quiet", "salvage"});
   const std::string in = args.positional(0, "IN");
   const std::string out = args.positional(1, "OUT.rawlog");
   if (!isRawlogName(out)) throw common::UsageError("convert: OUT must end in .rawlog or .rawlog.gz, got '" + out + "'");
@@ -37,6 +37,7 @@ int runConvert(const app::Args& raw) {
   if (const auto t = args.option("to")) options.to = io::parseTimeBound(*t, "--to");
   if (const auto l = args.option("labels")) options.labels = splitLabels(*l);
   options.scan_odometry = !args.flag("no-scan-odometry");
+  options.salvage = args.flag("salvage");
 
   config::Loader loader;
   if (const auto path = args.option("config")) loader = config::Loader(config::IniFile::load(*path));
@@ -52,11 +53,15 @@ int runConvert(const app::Args& raw) {
   std::cout << "\n";
   if (result.report.issue_count)
     std::cout << "input had " << result.report.issue_count << " stamp issues (slamnav info " << in << " lists them)\n";
+  if (!result.input_error.empty()) {
+    std::cerr << "slamnav convert: error: " << result.input_error << " (kept what was read before it)\n";
+    return 1;
+  }
   return 0;
 }
 }  // namespace
 
 SLAMNAV_COMMAND("convert", "CARMEN or rawlog -> MRPT rawlog (observations), with time range and label filters",
                 "convert IN OUT.rawlog[.gz] [--from S|+S] [--to S|+S] [--labels A,B] [--config FILE] "
-                "[--no-scan-odometry] [--quiet]",
+                "[--no-scan-odometry] [--salvage] [--quiet]",
                 runConvert);

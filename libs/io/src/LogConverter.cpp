@@ -40,13 +40,10 @@ mrpt::obs::CObservationOdometry scanOdometry(const Measurement& m) {
 bool wanted(const ConvertOptions& o, const std::string& label) {
   return o.labels.empty() || std::find(o.labels.begin(), o.labels.end(), label) != o.labels.end();
 }
-}  // namespace
 
-ConvertResult convertLog(const std::string& in, const std::string& out, const IngestParams& params,
-                         const ConvertOptions& options, const ConvertProgress& progress) {
-  MeasurementStream stream(in, params);
-  RawlogWriter writer(out);
-  ConvertResult result;
+/// The filtered copy; `result` accumulates the per-label counts (kept when the input fails midway).
+void copyMeasurements(MeasurementStream& stream, RawlogWriter& writer, const ConvertOptions& options,
+                      const ConvertProgress& progress, ConvertResult& result) {
   std::optional<double> first_s;
   std::size_t items = 0;
   while (auto m = stream.next()) {
@@ -62,6 +59,20 @@ ConvertResult convertLog(const std::string& in, const std::string& out, const In
     }
     writer.write(*m->obs);
     result.written_per_label[m->label]++;
+  }
+}
+}  // namespace
+
+ConvertResult convertLog(const std::string& in, const std::string& out, const IngestParams& params,
+                         const ConvertOptions& options, const ConvertProgress& progress) {
+  MeasurementStream stream(in, params);
+  RawlogWriter writer(out);
+  ConvertResult result;
+  try {
+    copyMeasurements(stream, writer, options, progress, result);
+  } catch (const common::InputError& e) {
+    if (!options.salvage) throw;
+    result.input_error = e.what();
   }
   writer.commit();
   result.written = writer.written();

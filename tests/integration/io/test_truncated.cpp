@@ -103,3 +103,20 @@ TEST(Truncated, GarbageIsNotARawlogAndSaysSo) {
   EXPECT_EQ(o.error->record(), 0u);
   EXPECT_TRUE(o.delivered.empty());
 }
+
+TEST(Truncated, ConvertLeavesNoOutputUnlessAskedToSalvage) {
+  const std::string cut = tempPath("slamnav_io_sena_cut2.rawlog");
+  truncateCopy(kMrpt + "/2006-01ENE-21-SENA_Telecom Faculty_one_loop_only.rawlog", cut, 0.5);
+  const std::string out = tempPath("slamnav_io_salvaged.rawlog");
+  std::filesystem::remove(out);
+  EXPECT_THROW(io::convertLog(cut, out, io::IngestParams{}, io::ConvertOptions{}), common::TruncatedInputError);
+  EXPECT_FALSE(std::filesystem::exists(out));
+  io::ConvertOptions salvage;
+  salvage.salvage = true;
+  const auto r = io::convertLog(cut, out, io::IngestParams{}, salvage);
+  EXPECT_NE(r.input_error.find("record"), std::string::npos);
+  EXPECT_GT(r.written, 100u);
+  const Outcome back = readAll(out);
+  EXPECT_FALSE(back.error);
+  EXPECT_EQ(back.delivered.size(), r.written);
+}
