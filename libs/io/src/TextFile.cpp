@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <sys/stat.h>
 
@@ -27,11 +28,18 @@ gzFile openOrThrow(const std::string& path) {
   return f;
 }
 
+/// zlib's message without the "path: " it starts with.
+std::string zlibMessage(gzFile f, const std::string& path, int& err) {
+  std::string msg = gzerror(f, &err);
+  if (msg.compare(0, path.size() + 2, path + ": ") == 0) msg = msg.substr(path.size() + 2);
+  return msg;
+}
+
 void throwIfCorrupt(gzFile f, const std::string& path, std::size_t record) {
   int err = Z_OK;
-  const char* msg = gzerror(f, &err);
+  const std::string msg = zlibMessage(f, path, err);
   if (err != Z_OK && err != Z_STREAM_END)
-    throw common::TruncatedInputError(path, record, std::string("corrupt compressed data: ") + msg);
+    throw common::TruncatedInputError(path, record, "corrupt or cut compressed data: " + msg);
 }
 }  // namespace
 
@@ -50,13 +58,11 @@ std::string readTextFile(const std::string& path) {
   char buf[1 << 16];
   int n = 0;
   while ((n = gzread(f, buf, sizeof buf)) > 0) out.append(buf, static_cast<std::size_t>(n));
-  if (n < 0) {
-    int err = Z_OK;
-    const std::string msg = gzerror(f, &err);
-    gzclose(f);
-    throw common::TruncatedInputError(path, InputError::kNoRecord, "corrupt compressed data: " + msg);
-  }
+  int err = Z_OK;
+  const std::string msg = zlibMessage(f, path, err);
   gzclose(f);
+  if (n < 0 || (err != Z_OK && err != Z_STREAM_END))
+    throw common::TruncatedInputError(path, InputError::kNoRecord, "corrupt or cut compressed data: " + msg);
   return out;
 }
 
