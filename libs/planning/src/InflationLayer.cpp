@@ -28,6 +28,7 @@ Costmap buildStaticCostmap(const OccupancyGrid& grid, const Footprint& footprint
   const double inscribed = footprint.inscribedRadius();
   Costmap out(g, cost::kFree);
   out.inscribed_radius_m = inscribed;
+  out.circumscribed_radius_m = footprint.circumscribedRadius();
   out.circumscribed_cost = std::min<std::uint8_t>(inflationCost(footprint.circumscribedRadius(), inscribed, p),
                                                   cost::kInscribed);
   for (std::size_t i = 0; i < obstacle.size(); ++i) {

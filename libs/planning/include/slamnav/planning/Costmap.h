@@ -21,6 +21,7 @@ struct Costmap {
   GridGeometry geometry;
   std::vector<std::uint8_t> cells;  ///< row-major like OccupancyGrid
   double inscribed_radius_m = 0;      ///< of the footprint the costmap was inflated for
+  double circumscribed_radius_m = 0;  ///< of the same footprint
   /// Cost at the circumscribed radius: a centre cheaper than this cannot put
   /// any part of a polygon footprint on a lethal cell (Nav2's trick).
   std::uint8_t circumscribed_cost = cost::kInscribed;

@@ -1,0 +1,22 @@
+// Offset of the rollout's end from the local stretch of the global path
+// (closest point to the carrot), over path_distance_scale_m.
+#pragma once
+
+#include "slamnav/control/Critic.h"
+
+namespace slamnav::control {
+
+class PathDistanceCritic : public Critic {
+ public:
+  PathDistanceCritic(double weight, double lookahead_m, double scale_m)
+      : Critic(weight), lookahead_m_(lookahead_m), scale_m_(scale_m) {}
+  std::string name() const override { return "path_distance"; }
+  void prepare(const CriticContext& ctx) override;
+  double score(const Trajectory& t) const override;
+
+ private:
+  double lookahead_m_, scale_m_;
+  std::vector<Eigen::Vector2d> local_;  ///< path points the rollouts can reach
+};
+
+}  // namespace slamnav::control

@@ -1,0 +1,78 @@
+// Costmap + raw-scan contact test for one footprint pose.
+#include "slamnav/control/CollisionChecker.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace slamnav::control {
+
+namespace cost = planning::cost;
+
+CollisionChecker::CollisionChecker(const planning::Costmap& costmap, const planning::Footprint& footprint,
+                                   const common::Pose2& T_map_base_now,
+                                   const std::vector<Eigen::Vector2d>& scan_points_base, double scan_margin_m)
+    : costmap_(costmap),
+      footprint_(footprint),
+      T_base_map_now_(T_map_base_now.inverse()),
+      margin_m_(scan_margin_m),
+      reach_m_(footprint.circumscribedRadius() + scan_margin_m),
+      // The costmap's circumscribed cost is only meaningful for the footprint it was inflated for.
+      polygon_check_cost_(std::abs(costmap.inscribed_radius_m - footprint.inscribedRadius()) < 1e-9 &&
+                                  std::abs(costmap.circumscribed_radius_m - footprint.circumscribedRadius()) < 1e-9
+                              ? costmap.circumscribed_cost
+                              : std::uint8_t{1}) {
+  if (scan_points_base.empty()) return;
+  Eigen::Vector2d lo = scan_points_base.front(), hi = lo;
+  for (const auto& p : scan_points_base) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  bucket_origin_ = lo;
+  bucket_w_ = static_cast<int>((hi.x() - lo.x()) / reach_m_) + 1;
+  bucket_h_ = static_cast<int>((hi.y() - lo.y()) / reach_m_) + 1;
+  buckets_.resize(static_cast<std::size_t>(bucket_w_) * bucket_h_);
+  for (const auto& p : scan_points_base) {
+    const int bx = static_cast<int>((p.x() - lo.x()) / reach_m_), by = static_cast<int>((p.y() - lo.y()) / reach_m_);
+    buckets_[by * bucket_w_ + bx].push_back(p);
+  }
+}
+
+bool CollisionChecker::costmapCollides(const common::Pose2& T) const {
+  const std::uint8_t c = costmap_.costAt(T.translation());
+  if (c == cost::kLethal || c == cost::kInscribed) return true;
+  if (footprint_.isCircle() || c < polygon_check_cost_) return false;
+  // Polygon near obstacles: every cell under its edges must be non-lethal.
+  const auto& v = footprint_.vertices();
+  const double step = 0.5 * costmap_.geometry.resolution_m;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Eigen::Vector2d a = T * v[i], b = T * v[(i + 1) % v.size()];
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
+    for (int k = 0; k <= n; ++k)
+      if (costmap_.costAt(a + (b - a) * (double(k) / n)) == cost::kLethal) return true;
+  }
+  return false;
+}
+
+bool CollisionChecker::scanCollides(const common::Pose2& T_map_base) const {
+  if (buckets_.empty()) return false;
+  const common::Pose2 T_now_pose = T_base_map_now_ * T_map_base;  // candidate pose in the scan's frame
+  const common::Pose2 T_pose_now = T_now_pose.inverse();
+  const Eigen::Vector2d c = T_now_pose.translation();
+  const int bx0 = static_cast<int>(std::floor((c.x() - reach_m_ - bucket_origin_.x()) / reach_m_));
+  const int by0 = static_cast<int>(std::floor((c.y() - reach_m_ - bucket_origin_.y()) / reach_m_));
+  const double r2 = reach_m_ * reach_m_;
+  for (int by = std::max(0, by0); by <= std::min(bucket_h_ - 1, by0 + 2); ++by)
+    for (int bx = std::max(0, bx0); bx <= std::min(bucket_w_ - 1, bx0 + 2); ++bx)
+      for (const auto& p : buckets_[by * bucket_w_ + bx])
+        if ((p - c).squaredNorm() <= r2 && footprint_.contains(T_pose_now * p, margin_m_)) return true;
+  return false;
+}
+
+bool CollisionChecker::collides(const common::Pose2& T_map_base) const {
+  return costmapCollides(T_map_base) || scanCollides(T_map_base);
+}
+
+int CollisionChecker::firstCollision(const Trajectory& t) const {
+  for (std::size_t k = 0; k < t.poses.size(); ++k)
+    if (collides(t.poses[k])) return static_cast<int>(k);
+  return -1;
+}
+
+}  // namespace slamnav::control

@@ -1,0 +1,60 @@
+// The DWA cycle: window -> rollouts -> collision filter -> critics.
+#include "slamnav/control/DwaController.h"
+
+#include <limits>
+
+#include "slamnav/control/CollisionChecker.h"
+#include "slamnav/control/CriticFactory.h"
+#include "slamnav/control/DynamicWindow.h"
+
+namespace slamnav::control {
+
+std::string toString(ControlStatus s) {
+  switch (s) {
+    case ControlStatus::Ok: return "ok";
+    case ControlStatus::NoLegalTrajectory: return "no legal trajectory";
+    case ControlStatus::EmptyPath: return "empty path";
+  }
+  return "?";
+}
+
+std::size_t closestPathIndex(const std::vector<Eigen::Vector2d>& path, const Eigen::Vector2d& p) {
+  std::size_t best = 0;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const double d2 = (path[i] - p).squaredNorm();
+    if (d2 < best_d2) best_d2 = d2, best = i;
+  }
+  return best;
+}
+
+DwaController::DwaController(const DwaParams& dwa, const CriticParams& critics, const planning::Footprint& footprint,
+                             double scan_margin_m)
+    : dwa_(dwa), critics_(makeCritics(critics)), footprint_(footprint), scan_margin_m_(scan_margin_m) {}
+
+ControlResult DwaController::computeCommand(const ControlInput& in) {
+  ControlResult r;
+  r.cmd = brakingCommand(in.current, dwa_);
+  if (in.path_map.empty()) return r;
+  CriticContext ctx{in.T_map_base, in.current, in.path_map, in.costmap, dwa_,
+                    closestPathIndex(in.path_map, in.T_map_base.translation())};
+  for (auto& c : critics_) c->prepare(ctx);
+  const CollisionChecker checker(in.costmap, footprint_, in.T_map_base, in.scan_points_base, scan_margin_m_);
+
+  r.best_cost = std::numeric_limits<double>::infinity();
+  for (const Velocity2& v : sampleWindow(dynamicWindow(in.current, dwa_), dwa_)) {
+    Trajectory t = rollout(in.T_map_base, v, dwa_.sim_time_s, dwa_.sim_dt_s);
+    ++r.evaluated;
+    if (checker.firstCollision(t) >= 0) continue;
+    ++r.legal;
+    double total = 0;
+    for (const auto& c : critics_) total += c->weight() * c->score(t);
+    if (total < r.best_cost) r.best_cost = total, r.best = std::move(t);
+  }
+  r.status = r.legal ? ControlStatus::Ok : ControlStatus::NoLegalTrajectory;
+  if (r.legal) r.cmd = r.best.cmd;
+  for (auto& c : critics_) c->debrief(r.cmd);
+  return r;
+}
+
+}  // namespace slamnav::control

@@ -1,0 +1,164 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "Scene.h"
+#include "slamnav/control/DwaController.h"
+#include "slamnav/control/DynamicWindow.h"
+#include "slamnav/planning/AStarPlanner.h"
+#include "slamnav/planning/PathSmoother.h"
+
+using namespace slamnav;
+using namespace slamnav::control;
+using common::Pose2;
+
+namespace {
+const std::vector<Eigen::Vector2d> kNoScan;
+
+// Independent check of a chosen rollout: centre off inscribed/lethal cells and
+// every scan point farther than radius + margin from every pose.
+bool rolloutIsFree(const Trajectory& t, const planning::Costmap& cm, const Pose2& T_now,
+                   const std::vector<Eigen::Vector2d>& scan_base, double reach) {
+  for (const auto& T : t.poses) {
+    if (cm.costAt(T.translation()) >= planning::cost::kInscribed) return false;
+    for (const auto& p : scan_base)
+      if (((T_now * p) - T.translation()).norm() <= reach) return false;
+  }
+  return true;
+}
+}  // namespace
+
+TEST(DynamicWindow, RespectsAccelerationAndSpeedLimits) {
+  DwaParams p;
+  const VelocityWindow w = dynamicWindow({0.45, 0.95}, p);
+  EXPECT_NEAR(w.v_lo, 0.37, 1e-12);
+  EXPECT_NEAR(w.v_hi, 0.5, 1e-12);  // clipped at max_v
+  EXPECT_NEAR(w.w_lo, 0.75, 1e-12);
+  EXPECT_NEAR(w.w_hi, 1.0, 1e-12);
+  for (const Velocity2& s : sampleWindow(dynamicWindow({0.2, 0.0}, p), p)) {
+    EXPECT_LE(std::abs(s.v_mps - 0.2), 0.08 + 1e-12);
+    EXPECT_LE(std::abs(s.w_radps), 0.2 + 1e-12);
+  }
+  const Velocity2 b = brakingCommand({0.3, -0.1}, p);
+  EXPECT_NEAR(b.v_mps, 0.22, 1e-12);
+  EXPECT_EQ(b.w_radps, 0.0);
+}
+
+TEST(Rollout, FollowsTheExactArc) {
+  const Trajectory t = rollout(Pose2(1, 2, 0.3), {0.5, 0.5}, 3.0, 0.1);
+  ASSERT_EQ(t.poses.size(), 30u);
+  // Circle of radius 1 m: after 3 s the heading turned 1.5 rad.
+  const Pose2& e = t.poses.back();
+  EXPECT_NEAR(e.yaw, 0.3 + 1.5, 1e-9);
+  const Eigen::Vector2d centre = Eigen::Vector2d(1, 2) + Eigen::Vector2d(-std::sin(0.3), std::cos(0.3));
+  EXPECT_NEAR((e.translation() - centre).norm(), 1.0, 1e-9);
+}
+
+TEST(Dwa, NeverPicksACollidingTrajectory) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  const planning::Footprint fp = planning::Footprint::circle(0.25);
+  int ok = 0, boxed = 0;
+  for (int scene_i = 0; scene_i < 25; ++scene_i) {
+    std::vector<Eigen::Vector4d> boxes;
+    for (int k = 0; k < 12; ++k) {
+      const double x = 1 + 8 * u(rng), y = 1 + 8 * u(rng);
+      boxes.push_back({x, y, x + 0.2 + 0.6 * u(rng), y + 0.2 + 0.6 * u(rng)});
+    }
+    const planning::Costmap cm = scene::costmapOf(scene::boxes(10, 10, boxes), 0.25);
+    DwaController dwa({}, {}, fp, 0.05);
+    for (int trial = 0; trial < 12; ++trial) {
+      const Pose2 T(1 + 8 * u(rng), 1 + 8 * u(rng), 2 * M_PI * u(rng));
+      if (cm.costAt(T.translation()) >= planning::cost::kInscribed) continue;
+      std::vector<Eigen::Vector2d> scan;  // a few obstacle points the costmap does not know
+      for (int k = 0; k < 30; ++k) {
+        const double a = 2 * M_PI * u(rng), r = 0.4 + 1.5 * u(rng);
+        scan.emplace_back(r * std::cos(a), r * std::sin(a));
+      }
+      const Velocity2 current{0.5 * u(rng), 2 * u(rng) - 1};
+      const auto path = scene::line(T.translation(), {9 * u(rng) + 0.5, 9 * u(rng) + 0.5});
+      const ControlResult r = dwa.computeCommand({T, current, path, cm, scan});
+      if (r.status == ControlStatus::NoLegalTrajectory) {
+        ++boxed;
+        continue;
+      }
+      ASSERT_EQ(r.status, ControlStatus::Ok);
+      EXPECT_TRUE(rolloutIsFree(r.best, cm, T, scan, 0.25 + 0.05)) << "scene " << scene_i << " trial " << trial;
+      EXPECT_LE(std::abs(r.cmd.v_mps - current.v_mps), 0.08 + 1e-9);
+      EXPECT_LE(std::abs(r.cmd.w_radps - current.w_radps), 0.2 + 1e-9);
+      ++ok;
+    }
+  }
+  EXPECT_GT(ok, 100);
+  EXPECT_GT(boxed, 0);  // dense enough that some states have no way out
+}
+
+TEST(Dwa, AcceleratesAlongAStraightPath) {
+  const planning::Costmap cm = scene::costmapOf(scene::boxes(10, 4, {}), 0.25);
+  DwaController dwa({}, {}, planning::Footprint::circle(0.25));
+  const auto path = scene::line({1, 2}, {9, 2});
+  const ControlResult r = dwa.computeCommand({Pose2(1, 2, 0), {0.2, 0.0}, path, cm, kNoScan});
+  ASSERT_EQ(r.status, ControlStatus::Ok);
+  EXPECT_NEAR(r.cmd.v_mps, 0.28, 1e-9);
+  EXPECT_NEAR(r.cmd.w_radps, 0.0, 1e-9);
+}
+
+TEST(Dwa, TurnsTowardsAPathBehind) {
+  const planning::Costmap cm = scene::costmapOf(scene::boxes(10, 4, {}), 0.25);
+  DwaController dwa({}, {}, planning::Footprint::circle(0.25));
+  const auto path = scene::line({5, 2}, {1, 2});
+  Pose2 T(5, 2, 0.2);
+  Velocity2 v{0, 0};
+  for (int k = 0; k < 40; ++k) {
+    v = dwa.computeCommand({T, v, path, cm, kNoScan}).cmd;
+    T = scene::drive(T, v, 0.1);
+  }
+  EXPECT_GT(std::abs(common::wrapAngle(T.yaw)), 2.0);  // turned round (left, the shorter way)
+}
+
+TEST(Dwa, RawScanPointStopsForwardMotion) {
+  const planning::Costmap cm = scene::costmapOf(scene::boxes(10, 4, {}), 0.25);
+  DwaController dwa({}, {}, planning::Footprint::circle(0.25), 0.05);
+  const auto path = scene::line({1, 2}, {9, 2});
+  // An obstacle 0.45 m ahead that only the scan sees (e.g. a chair leg).
+  const ControlResult r = dwa.computeCommand({Pose2(1, 2, 0), {0.3, 0.0}, path, cm, {{0.45, 0.0}}});
+  ASSERT_TRUE(r.status == ControlStatus::Ok || r.status == ControlStatus::NoLegalTrajectory);
+  if (r.status == ControlStatus::Ok) {
+    EXPECT_NE(r.cmd.w_radps, 0.0);
+  }
+  EXPECT_LT(r.cmd.v_mps, 0.3);
+}
+
+TEST(Dwa, BoxedInReportsNoLegalTrajectoryAndBrakes) {
+  const planning::Costmap cm = scene::costmapOf(scene::boxes(6, 6, {}), 0.25);
+  DwaController dwa({}, {}, planning::Footprint::circle(0.25), 0.05);
+  std::vector<Eigen::Vector2d> ring;
+  for (int k = 0; k < 72; ++k) ring.emplace_back(0.32 * std::cos(k * M_PI / 36), 0.32 * std::sin(k * M_PI / 36));
+  const ControlResult r = dwa.computeCommand({Pose2(3, 3, 0), {0.2, 0.3}, scene::line({3, 3}, {5, 3}), cm, ring});
+  EXPECT_EQ(r.status, ControlStatus::NoLegalTrajectory);
+  EXPECT_NEAR(r.cmd.v_mps, 0.12, 1e-9);
+  EXPECT_NEAR(r.cmd.w_radps, 0.1, 1e-9);
+}
+
+TEST(Dwa, ClosedLoopFollowsAPlannedPathWithoutContact) {
+  // 12 x 6 m room with a wall and a box between start and goal.
+  const auto grid = scene::boxes(12, 6, {{0, 0, 12, 0.1}, {0, 5.9, 12, 6}, {0, 0, 0.1, 6}, {11.9, 0, 12, 6},
+                                          {5, 0, 5.3, 3.8}, {8, 3, 8.6, 3.6}});
+  const planning::Costmap cm = scene::costmapOf(grid, 0.25);
+  const auto plan = planning::AStarPlanner().plan(cm, {1, 1}, {10.5, 1});
+  ASSERT_TRUE(plan.ok());
+  const auto path = planning::smoothPath(plan.points, cm, {}).points;
+  DwaController dwa({}, {}, planning::Footprint::circle(0.25));
+  Pose2 T(1, 1, M_PI / 2);
+  Velocity2 v;
+  int k = 0;
+  for (; k < 900 && (T.translation() - path.back()).norm() > 0.2; ++k) {
+    const ControlResult r = dwa.computeCommand({T, v, path, cm, kNoScan});
+    ASSERT_EQ(r.status, ControlStatus::Ok) << "step " << k;
+    v = r.cmd;
+    T = scene::drive(T, v, 0.1);
+    ASSERT_LT(cm.costAt(T.translation()), planning::cost::kInscribed) << "contact at step " << k;
+  }
+  EXPECT_LE((T.translation() - path.back()).norm(), 0.2) << "stuck at " << T.x << ", " << T.y;
+  EXPECT_LT(k * 0.1, 60.0);
+}
