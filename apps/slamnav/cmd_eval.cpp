@@ -59,6 +59,9 @@ int runEval(const app::Args& raw) {
     common::writeFileAtomically(*out + "/eval.json", json);
     if (report.ate && report.ate->ok())
       common::writeFileAtomically(*out + "/ate_errors.txt", eval::formatAteErrors(*report.ate, *gt));
+    if (report.relations)
+      common::writeFileAtomically(*out + "/relation_errors.txt",
+                                  eval::formatRelationErrors(*report.relations, *relations));
     loader.effective().save(*out + "/effective.ini");
   }
   if (const auto plot = args.option("plot")) {

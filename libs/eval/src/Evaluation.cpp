@@ -46,8 +46,9 @@ std::string formatText(const EvalReport& r) {
   }
   for (const auto& e : r.rpe)
     out += "RPE " + e.label() +
-           fmt(": trans RMSE %.4f m, rot RMSE %.3f deg (%.0f pairs)\n", e.translation_m.rmse, e.rotation_deg.rmse,
-               double(e.translation_m.count));
+           fmt(": trans RMSE %.4f m, rot RMSE %.3f deg (%.0f pairs)", e.translation_m.rmse, e.rotation_deg.rmse,
+               double(e.translation_m.count)) +
+           (e.unit == RpeResult::Unit::Metres ? fmt(", drift %.2f %%\n", e.translation_pct.mean) : "\n");
   if (r.relations) {
     const auto& k = *r.relations;
     out += fmt("relations: %.0f of %.0f used (%.0f missed)\n", double(k.used), double(k.relations), double(k.missed));
@@ -88,7 +89,7 @@ std::string formatJson(const EvalReport& r) {
       out += std::string(i ? ", " : "") + "{\"unit\": \"" +
              (e.unit == RpeResult::Unit::Steps ? "steps" : "m") + "\", " + fmt("\"delta\": %g, ", e.delta) +
              "\"translation_m\": " + statsJson(e.translation_m) + ", \"rotation_deg\": " + statsJson(e.rotation_deg) +
-             "}";
+             (e.unit == RpeResult::Unit::Metres ? ", \"translation_pct\": " + statsJson(e.translation_pct) : "") + "}";
     }
     out += "]";
   }

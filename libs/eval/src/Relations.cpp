@@ -1,6 +1,7 @@
 #include "slamnav/eval/Relations.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "NumericLines.h"
 #include "slamnav/common/Error.h"
@@ -30,8 +31,10 @@ RelationsResult computeRelationsError(const Trajectory& est, const std::vector<R
                                       const LookupTolerance& tol) {
   RelationsResult r;
   r.relations = relations.size();
-  std::vector<double> t_err, r_err;
-  for (const auto& rel : relations) {
+  std::vector<double>& t_err = r.translation_errors_m;
+  std::vector<double>& r_err = r.rotation_errors_deg;
+  for (std::size_t k = 0; k < relations.size(); ++k) {
+    const Relation& rel = relations[k];
     const auto T_w_1 = est.planarAt(rel.stamp1_s, tol);
     const auto T_w_2 = est.planarAt(rel.stamp2_s, tol);
     if (!T_w_1 || !T_w_2) {
@@ -40,6 +43,7 @@ RelationsResult computeRelationsError(const Trajectory& est, const std::vector<R
     }
     // Pose2 keeps yaw wrapped to (-pi, pi], so a relation across +-180 deg is handled.
     const common::Pose2 E = rel.T_1_2.inverse() * common::between(*T_w_1, *T_w_2);
+    r.used_relations.push_back(k);
     t_err.push_back(E.translation().norm());
     r_err.push_back(std::abs(common::wrapAngle(E.yaw)) * 180.0 / M_PI);
   }
@@ -48,9 +52,21 @@ RelationsResult computeRelationsError(const Trajectory& est, const std::vector<R
     r.translation_sq_mean_m2 += t_err[i] * t_err[i] / double(r.used);
     r.rotation_sq_mean_deg2 += r_err[i] * r_err[i] / double(r.used);
   }
-  r.translation_m = errorStats(std::move(t_err));
-  r.rotation_deg = errorStats(std::move(r_err));
+  r.translation_m = errorStats(t_err);
+  r.rotation_deg = errorStats(r_err);
   return r;
+}
+
+std::string formatRelationErrors(const RelationsResult& result, const std::vector<Relation>& relations) {
+  std::string out = "# stamp1 stamp2 translation_error_m rotation_error_deg\n";
+  char buf[160];
+  for (std::size_t i = 0; i < result.used_relations.size(); ++i) {
+    const Relation& rel = relations[result.used_relations[i]];
+    std::snprintf(buf, sizeof buf, "%.6f %.6f %.6f %.4f\n", rel.stamp1_s, rel.stamp2_s,
+                  result.translation_errors_m[i], result.rotation_errors_deg[i]);
+    out += buf;
+  }
+  return out;
 }
 
 }  // namespace slamnav::eval

@@ -67,15 +67,17 @@ std::vector<RpeResult> computeRpe(const Trajectory& est, const Trajectory& gt,
     out.push_back(finish(RpeResult::Unit::Steps, k, std::move(t), std::move(r)));
   }
   for (double d : params.distances_m) {
-    std::vector<double> t, r;
+    std::vector<double> t, r, pct;
     std::size_t j = 0;
     for (std::size_t i = 0; i < n; ++i) {
       if (j < i) j = i;
       while (j < n && s.gt_distance_m[j] - s.gt_distance_m[i] < d) ++j;
       if (j >= n) break;
       addPair(s, i, j, t, r);
+      pct.push_back(100.0 * t.back() / (s.gt_distance_m[j] - s.gt_distance_m[i]));
     }
     out.push_back(finish(RpeResult::Unit::Metres, d, std::move(t), std::move(r)));
+    out.back().translation_pct = errorStats(std::move(pct));
   }
   return out;
 }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
+#include <cstdio>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -31,8 +33,22 @@ Canvas fitCanvas(const std::vector<Eigen::Vector2d>& pts, const PlotOptions& o) 
   const Eigen::Vector2d span = (c.hi - c.lo).cwiseMax(Eigen::Vector2d(1e-3, 1e-3));
   c.px_per_m = o.size_px / std::max(span.x(), span.y());
   c.margin = o.margin_px;
-  c.height = int(span.y() * c.px_per_m) + 2 * o.margin_px + 30;
+  c.height = int(span.y() * c.px_per_m) + 2 * o.margin_px + 50;
   return c;
+}
+
+// A 1, 2 or 5 x 10^k metre bar about a fifth of the drawing wide.
+void drawScaleBar(cv::Mat& img, const Canvas& c, int width_px) {
+  const double target_m = width_px / 5.0 / c.px_per_m;
+  const double p10 = std::pow(10.0, std::floor(std::log10(target_m)));
+  const double len_m = target_m >= 5 * p10 ? 5 * p10 : target_m >= 2 * p10 ? 2 * p10 : p10;
+  const int x0 = c.margin, y = c.height - 34, x1 = x0 + int(len_m * c.px_per_m);
+  cv::line(img, {x0, y}, {x1, y}, cv::Scalar(0, 0, 0), 2);
+  cv::line(img, {x0, y - 4}, {x0, y + 4}, cv::Scalar(0, 0, 0), 2);
+  cv::line(img, {x1, y - 4}, {x1, y + 4}, cv::Scalar(0, 0, 0), 2);
+  char text[32];
+  std::snprintf(text, sizeof text, "%g m", len_m);
+  cv::putText(img, text, {x1 + 6, y + 5}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
 }
 
 cv::Scalar errorColour(double e, double e_max) {  // BGR, blue -> green -> red
@@ -60,8 +76,10 @@ void writeTrajectoryPlot(const std::string& png_path, const Trajectory& est, con
   for (std::size_t i = 1; i < est_xy.size(); ++i)
     cv::line(img, c.toPixel(est_xy[i - 1]), c.toPixel(est_xy[i]), errorColour(ate.translation_errors_m[i], e_max), 2,
              cv::LINE_AA);
+  cv::circle(img, c.toPixel(gt_xy.front()), 6, cv::Scalar(0, 0, 0), 2, cv::LINE_AA);  // start
+  drawScaleBar(img, c, width);
   char caption[160];
-  std::snprintf(caption, sizeof caption, "grey: ground truth; estimate blue=0 .. red=%.3f m; ATE RMSE %.3f m", e_max,
+  std::snprintf(caption, sizeof caption, "grey: ground truth (o start); aligned estimate blue=0 .. red=%.3f m; ATE RMSE %.3f m", e_max,
                 ate.translation_m.rmse);
   cv::putText(img, caption, {10, c.height - 12}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   std::vector<uchar> png;

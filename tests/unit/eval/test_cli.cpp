@@ -70,3 +70,16 @@ TEST(EvalCli, BadInputsFailWithOneClearLine) {
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("too few associated poses"), std::string::npos) << r.out;
 }
+
+TEST(EvalCli, RelationsOnlyReportsUsedAndMissed) {
+  const std::string dir = tempDir("slamnav_eval_cli_rel");
+  const std::string radish = std::string(SLAMNAV_SHARED_DATASETS) + "/radish/";
+  const auto r = run("--est " + radish + "aces.gt.tum --relations " + radish + "aces.relations --out " + dir);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("of 1279 used"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("relations translational error: 0.0"), std::string::npos) << r.out;
+  std::ifstream errors(dir + "/relation_errors.txt");
+  std::string header;
+  std::getline(errors, header);
+  EXPECT_EQ(header, "# stamp1 stamp2 translation_error_m rotation_error_deg");
+}

@@ -34,6 +34,9 @@ TEST(Relations, ExactRelationsGiveZeroAndErrorsAreMeasured) {
   EXPECT_NEAR(e.translation_m.std, 0.0, 1e-6);
   EXPECT_NEAR(e.rotation_deg.mean, 2.0, 1e-7);
   EXPECT_NEAR(e.rotation_sq_mean_deg2, 4.0, 1e-6);
+  ASSERT_EQ(e.used_relations.size(), rel.size());
+  const std::string text = eval::formatRelationErrors(e, biased);
+  EXPECT_NE(text.find("0.000000 1.500000 0.100000 2.0000\n"), std::string::npos) << text.substr(0, 200);
 }
 
 TEST(Relations, AngleWrapIsSmallError) {

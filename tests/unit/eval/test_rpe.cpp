@@ -32,6 +32,9 @@ TEST(Rpe, ConstantPerStepBiasIsRecovered) {
   EXPECT_EQ(r[2].translation_m.count, 190u);
   EXPECT_NEAR(r[2].rotation_deg.mean, 5.0, 1e-6);
   EXPECT_EQ(r[2].label(), "0.95 m");
+  // Drift per travelled distance: each pair spans exactly 1.0 m of ground truth.
+  EXPECT_NEAR(r[2].translation_pct.mean, 100 * r[2].translation_m.mean / 1.0, 1e-6);
+  EXPECT_GT(r[2].translation_pct.mean, 9.0);
   EXPECT_EQ(r[3].translation_m.count, 0u);  // the path is only 19.9 m long
 }
 

@@ -34,7 +34,13 @@ struct RelationsResult {
   ErrorStats rotation_deg;    ///< |yaw(inv(ref) * est)|, wrapped to [0, 180]
   double translation_sq_mean_m2 = 0;  ///< Kümmerle's epsilon, translational part
   double rotation_sq_mean_deg2 = 0;   ///< and rotational part
+  std::vector<std::size_t> used_relations;   ///< index into the relations, per error below
+  std::vector<double> translation_errors_m;  ///< per used relation
+  std::vector<double> rotation_errors_deg;
 };
+
+/// One line per used relation: stamps, translational and rotational error.
+std::string formatRelationErrors(const RelationsResult& result, const std::vector<Relation>& relations);
 
 /// Estimated relation = inv(T_world_1) * T_world_2 at the two stamps, looked up
 /// (interpolated when not exact) with `tol`.

@@ -23,6 +23,7 @@ struct RpeResult {
   double delta = 1;             ///< steps or metres
   ErrorStats translation_m;     ///< |t| of inv(gt delta) * est delta
   ErrorStats rotation_deg;
+  ErrorStats translation_pct;   ///< distances only: |t| / travelled distance * 100 (KITTI style)
   std::string label() const;    ///< "1 step", "10 steps", "5 m"
 };
 
