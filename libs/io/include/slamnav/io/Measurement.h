@@ -32,7 +32,9 @@ struct Measurement {
   /// Index of the source record: rawlog object index (0-based) or CARMEN line (1-based).
   std::size_t record = 0;
   /// Pose of the sensor on the robot (after INI overrides); equals the MRPT
-  /// observation's sensor pose.
+  /// observation's sensor pose. For CARMEN scans it includes the yaw that
+  /// centres CARMEN's asymmetric rays on MRPT's symmetric scan (-0.5 deg for
+  /// 180 beams at 1 deg, see CarmenGeometry.h): use it with getScanAngle().
   Eigen::Isometry3d T_base_sensor = Eigen::Isometry3d::Identity();
   /// Always set: CObservation2DRangeScan, CObservationOdometry, CObservationIMU, ...
   std::shared_ptr<mrpt::obs::CObservation> obs;
