@@ -3,6 +3,9 @@
 // T_map_base * T_base_sensor * ray puts them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
+
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/maps/CSimplePointsMap.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
@@ -161,4 +164,19 @@ TEST(GridSynthetic, ConfigSectionsAreStrict) {
   EXPECT_NE(errorOf("[grid_map]\nfit_bounds_to_scans = false\nx_min_m = 5\nx_max_m = 1\n").find("bounds are empty"),
             std::string::npos);
   EXPECT_NE(errorOf("[map_output]\nfree_thresh = 0.7\n").find("free_thresh"), std::string::npos);
+}
+
+TEST(GridSynthetic, OutputSwitchesChooseTheFiles) {
+  const std::vector<mapping::PosedScan> scans = {simulate(Pose2(0, 0, 0)), simulate(Pose2(1, 0, 0.5))};
+  const auto maps = mapping::buildMaps(scans, {}, {});
+  const std::string dir = (std::filesystem::temp_directory_path() / "slamnav_map_outputs").string();
+  std::filesystem::remove_all(dir);
+  mapping::MapOutputParams o;
+  o.write_scene = o.write_simplemap = o.write_points_ply = false;
+  const auto files = mapping::writeMapOutputs(dir, scans, maps, o);
+  std::vector<std::string> names;
+  for (const auto& f : std::filesystem::directory_iterator(dir)) names.push_back(f.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"map.gridmap.gz", "map.png", "map.yaml"}));
+  EXPECT_EQ(files.size(), 3u);
 }
