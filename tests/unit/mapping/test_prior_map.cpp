@@ -8,8 +8,11 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "slamnav/common/Error.h"
+#include "slamnav/mapping/GridMapBuilder.h"
 #include "slamnav/mapping/GridMapFile.h"
+#include "slamnav/mapping/GridMapStats.h"
 #include "slamnav/mapping/PriorMap.h"
+#include "slamnav/mapping/SimpleMapFile.h"
 
 using namespace slamnav;
 
@@ -132,4 +135,21 @@ TEST(PriorMap, GridmapWriteIsAtomicAndPlainGridmapLoads) {
   const auto back = mapping::loadPriorMap(path);
   EXPECT_NEAR(back->getCell(3, 4), 0.1, 0.01);
   EXPECT_EQ(back->getSizeX(), g.getSizeX());
+}
+
+TEST(PriorMap, ReadsMrptShippedMaps) {
+  const std::string d = SLAMNAV_MRPT_DATASETS;
+  const auto malaga = mapping::loadPriorMap(d + "/2006-MalagaCampus.gridmap.gz");
+  const auto st = mapping::gridMapStats(*malaga);
+  std::printf("MalagaCampus gridmap: %zu x %zu at %.3f m, %zu occupied, %zu free\n", st.size_x, st.size_y,
+              st.resolution_m, st.occupied, st.free);
+  EXPECT_GT(st.size_x * st.size_y, 100000u);
+  EXPECT_GT(st.occupied, 1000u);
+  EXPECT_GT(st.free, st.occupied);
+
+  // MRPT's own keyframe map: read its scans and rebuild a grid from them.
+  const auto keyframes = mapping::readSimpleMap(d + "/localization_demo.simplemap.gz");
+  ASSERT_GT(keyframes.size(), 10u);
+  const auto grid = mapping::buildGridMap(keyframes, {});
+  EXPECT_GT(mapping::gridMapStats(*grid).occupied, 500u);
 }
