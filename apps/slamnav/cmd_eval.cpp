@@ -9,7 +9,7 @@
 #include "slamnav/config/Loader.h"
 #include "slamnav/eval/Evaluation.h"
 #include "slamnav/eval/TrajectoryPlot.h"
-#include "slamnav/eval/TumFile.h"
+#include "slamnav/eval/PlanarTextFile.h"
 
 namespace {
 using namespace slamnav;
@@ -34,7 +34,7 @@ eval::EvalParams loadParams(const app::Args& args, config::Loader& loader) {
 }
 
 int runEval(const app::Args& raw) {
-  const auto args = raw.parse({"est", "gt", "relations", "plot", "config", "out", "max-dt", "align"}, {"json"});
+  const auto args = raw.parse({"est", "gt", "relations", "plot", "config", "out", "max-dt", "align", "est-format", "gt-format"}, {"json"});
   const auto est_path = args.required("est");
   const auto gt_path = args.option("gt");
   const auto rel_path = args.option("relations");
@@ -44,9 +44,9 @@ int runEval(const app::Args& raw) {
   config::Loader loader;
   const eval::EvalParams params = loadParams(args, loader);
 
-  const eval::Trajectory est = eval::readTum(est_path);
+  const eval::Trajectory est = eval::readTrajectory(est_path, args.option("est-format").value_or("tum"));
   std::optional<eval::Trajectory> gt;
-  if (gt_path) gt = eval::readTum(*gt_path);
+  if (gt_path) gt = eval::readTrajectory(*gt_path, args.option("gt-format").value_or("tum"));
   std::optional<std::vector<eval::Relation>> relations;
   if (rel_path) relations = eval::readRelations(*rel_path);
 
@@ -76,5 +76,6 @@ int runEval(const app::Args& raw) {
 
 SLAMNAV_COMMAND("eval", "trajectory accuracy: ATE, RPE, relations metric",
                 "eval --est EST.tum [--gt GT.tum] [--relations FILE.relations] [--plot out.png] "
-                "[--config eval.ini] [--max-dt S] [--align planar|se3|sim3|none] [--out DIR] [--json]",
+                "[--est-format|--gt-format tum|xyyaw] [--config eval.ini] [--max-dt S] [--align planar|se3|sim3|none] "
+                "[--out DIR] [--json]",
                 runEval);

@@ -2,7 +2,7 @@
 # metric and a PNG plot (the only file that uses OpenCV).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 slamnav_add_library(eval
-  SOURCES src/Trajectory.cpp src/NumericLines.cpp src/TumFile.cpp src/Association.cpp
+  SOURCES src/Trajectory.cpp src/NumericLines.cpp src/TumFile.cpp src/PlanarTextFile.cpp src/Association.cpp
           src/PlanarAlignment.cpp src/SpatialAlignment.cpp src/ErrorStats.cpp src/AbsoluteTrajectoryError.cpp
           src/RelativePoseError.cpp src/Relations.cpp src/EvalParams.cpp src/Evaluation.cpp
           src/TrajectoryPlot.cpp

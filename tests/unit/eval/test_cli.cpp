@@ -65,6 +65,9 @@ TEST(EvalCli, BadInputsFailWithOneClearLine) {
   EXPECT_NE(r.out.find("did you mean 'max_stamp_diff_s'"), std::string::npos) << r.out;
   r = run("--est " + kGt);
   EXPECT_EQ(r.status, 2) << r.out;
+  r = run("--est " + kGt + " --gt " + kGt + " --est-format csv");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("unknown trajectory format 'csv'"), std::string::npos) << r.out;
   // Disjoint stamps: ATE fails with a reason, non-zero exit.
   r = run("--est " + kGt + " --gt " + std::string(SLAMNAV_SHARED_DATASETS) + "/radish/aces.gt.tum");
   EXPECT_EQ(r.status, 1);

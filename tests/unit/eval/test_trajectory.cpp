@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "slamnav/common/Error.h"
+#include "slamnav/eval/PlanarTextFile.h"
 #include "slamnav/eval/TumFile.h"
 
 using namespace slamnav;
@@ -69,4 +70,18 @@ TEST(Trajectory, LooksUpExactNearestAndInterpolated) {
   EXPECT_FALSE(t.planarAt(9.0, tol));   // before the start
   EXPECT_TRUE(t.planarAt(20.00005, tol));  // exact within tolerance
   EXPECT_NEAR(t.planarLength(), 2.0 + std::hypot(3.0, 5.0), 1e-12);
+}
+
+TEST(PlanarText, ReadsStampXYYawStrictly) {
+  const auto t = eval::parsePlanarText("# stamp x y yaw\n1.5 2 3 0.25\n2.5 -1 0 -3.0\n", "p.txt");
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_NEAR(t[1].planar().yaw, -3.0, 1e-12);
+  EXPECT_NEAR(t[0].t_world_body.y(), 3.0, 1e-12);
+  try {
+    eval::parsePlanarText("1 0 0 0\n0.5 0 0 0\n", "p.txt");
+    FAIL();
+  } catch (const common::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("p.txt: line 2: stamp"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(eval::parsePlanarText("1 0 0 0 0\n", "p.txt"), common::InputError);
 }
