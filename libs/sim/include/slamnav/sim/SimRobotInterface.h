@@ -1,0 +1,91 @@
+// mrpt::nav::CRobot2NavInterface over our Simulator: any navigator written
+// against MRPT's robot interface drives the simulated robot, senses the
+// simulated scan (static map and moving obstacles) and reads the pose from the
+// chosen source (ground truth, drifting odometry or a localization estimate).
+#pragma once
+
+#include <mrpt/nav/reactive/CRobot2NavInterface.h>
+
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "slamnav/config/Field.h"
+#include "slamnav/sim/Simulator.h"
+
+namespace slamnav::sim {
+
+/// The [localization] section: error of the pose a localizer would report,
+/// used when no real localizer is plugged in (pose_source = localization).
+struct LocalizationNoiseParams {
+  double xy_std_m = 0.05;
+  double yaw_std_deg = 1.0;
+  std::uint32_t seed = 3;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("xy_std_m", xy_std_m, "std of the reported position error", config::nonNegative());
+    v.field("yaw_std_deg", yaw_std_deg, "std of the reported heading error", config::nonNegative());
+    v.field("seed", seed, "random seed of the localization error");
+  }
+  void validate() const {}
+};
+
+enum class PoseSource { GroundTruth, Odometry, Localization };
+PoseSource poseSourceFromName(const std::string& name);
+
+/// A localizer the navigator's pose comes from: T_map_base at the current time.
+using Localizer = std::function<common::Pose2(const Simulator&)>;
+
+/// One event the navigator reported through the interface.
+struct NavEvent {
+  double t_s = 0;
+  std::string what;
+};
+
+class SimRobotInterface : public mrpt::nav::CRobot2NavInterface {
+ public:
+  SimRobotInterface(Simulator& sim, PoseSource source, const LocalizationNoiseParams& noise);
+
+  /// Replace the built-in noisy-ground-truth localizer (pose_source = localization).
+  void setLocalizer(Localizer localizer) { localizer_ = std::move(localizer); }
+  const std::vector<NavEvent>& events() const { return events_; }
+  /// The pose the navigator was last given (to compare against ground truth).
+  const common::Pose2& lastReportedPose() const { return last_reported_; }
+
+  bool getCurrentPoseAndSpeeds(mrpt::math::TPose2D& curPose, mrpt::math::TTwist2D& curVelGlobal,
+                               mrpt::system::TTimeStamp& timestamp, mrpt::math::TPose2D& curOdometry,
+                               std::string& frame_id) override;
+  bool changeSpeeds(const mrpt::kinematics::CVehicleVelCmd& vel_cmd) override;
+  bool stop(bool isEmergencyStop = true) override;
+  mrpt::kinematics::CVehicleVelCmd::Ptr getEmergencyStopCmd() override;
+  mrpt::kinematics::CVehicleVelCmd::Ptr getStopCmd() override;
+  bool senseObstacles(mrpt::maps::CSimplePointsMap& obstacles, mrpt::system::TTimeStamp& timestamp) override;
+  double getNavigationTime() override;
+  void resetNavigationTimer() override;
+
+  void sendNavigationStartEvent() override { log("navigation start"); }
+  void sendNavigationEndEvent() override { log("navigation end"); }
+  void sendWaypointReachedEvent(int index, bool reached) override;
+  void sendNewWaypointTargetEvent(int index) override { log("new waypoint target " + std::to_string(index)); }
+  void sendNavigationEndDueToErrorEvent() override { log("navigation end due to error"); }
+  void sendWaySeemsBlockedEvent() override { log("way seems blocked"); }
+  void sendApparentCollisionEvent() override { log("apparent collision"); }
+  void sendCannotGetCloserToBlockedTargetEvent() override { log("cannot get closer to blocked target"); }
+
+ private:
+  void log(const std::string& what) { events_.push_back({sim_.time(), what}); }
+  common::Pose2 reportedPose();
+
+  Simulator& sim_;
+  PoseSource source_;
+  LocalizationNoiseParams noise_;
+  std::mt19937 rng_;
+  Localizer localizer_;
+  std::vector<NavEvent> events_;
+  common::Pose2 last_reported_;
+  double nav_time_start_s_ = 0;
+};
+
+}  // namespace slamnav::sim

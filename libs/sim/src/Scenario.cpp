@@ -1,0 +1,67 @@
+#include "slamnav/sim/Scenario.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "slamnav/config/Loader.h"
+
+namespace slamnav::sim {
+
+void ScenarioParams::validate() const {
+  if (map.empty()) throw config::InvalidParam("map", "is required");
+  if (start.size() != 3) throw config::InvalidParam("start", "needs x_m y_m yaw_deg");
+  if (goals.size() < 2 || goals.size() % 2 != 0) throw config::InvalidParam("goals", "needs x y pairs (at least one goal)");
+  if (expect == "fail" && expect_reason.empty()) throw config::InvalidParam("expect_reason", "a 'fail' scenario must say why");
+  if (dt_s > time_limit_s) throw config::InvalidParam("dt_s", "is longer than time_limit_s");
+}
+
+common::Pose2 Scenario::T_world_start() const {
+  return {scenario.start[0], scenario.start[1], scenario.start[2] * M_PI / 180.0};
+}
+
+std::vector<NavGoal> Scenario::goals() const {
+  std::vector<NavGoal> out;
+  for (size_t i = 0; i + 1 < scenario.goals.size(); i += 2)
+    out.push_back({scenario.goals[i], scenario.goals[i + 1], scenario.goal_tolerance_m});
+  return out;
+}
+
+std::vector<MovingObstacle> Scenario::movingObstacles() const {
+  std::vector<MovingObstacle> out;
+  for (const auto& [name, p] : obstacles) out.emplace_back(name, p);
+  return out;
+}
+
+namespace {
+
+std::string resolveMap(const std::string& file, const std::string& map, const std::string& mrpt_dir) {
+  namespace fs = std::filesystem;
+  const std::string kMrpt = "mrpt:";
+  const fs::path p = map.rfind(kMrpt, 0) == 0 ? fs::path(mrpt_dir) / map.substr(kMrpt.size())
+                     : fs::path(map).is_absolute() ? fs::path(map)
+                                                   : fs::path(file).parent_path() / map;
+  if (!fs::is_regular_file(p)) throw common::ConfigError(file, "scenario", "map", "file not found: " + p.string());
+  return fs::weakly_canonical(p).string();
+}
+
+}  // namespace
+
+Scenario loadScenario(const std::string& path, const std::string& mrpt_datasets_dir) {
+  config::Loader loader(config::IniFile::load(path));
+  Scenario s;
+  s.file = path;
+  s.name = std::filesystem::path(path).stem().string();
+  s.scenario = loader.load<ScenarioParams>("scenario");
+  s.robot = loader.load<RobotParams>("robot");
+  s.lidar = loader.load<LidarParams>("lidar");
+  s.odometry = loader.load<OdometryNoiseParams>("odometry");
+  s.localization = loader.load<LocalizationNoiseParams>("localization");
+  for (const auto& section : loader.sectionsWithPrefix("obstacle."))
+    s.obstacles.emplace_back(section.substr(9), loader.load<MovingObstacleParams>(section));
+  loader.finish();
+  s.map_path = resolveMap(path, s.scenario.map, mrpt_datasets_dir);
+  s.effective = loader.effective();
+  return s;
+}
+
+}  // namespace slamnav::sim

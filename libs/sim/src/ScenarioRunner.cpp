@@ -1,0 +1,184 @@
+#include "slamnav/sim/ScenarioRunner.h"
+
+#include <mrpt/core/Clock.h>
+
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+
+#include "PathImage.h"
+#include "RunRecorder.h"
+#include "slamnav/common/AtomicFile.h"
+#include "slamnav/common/Json.h"
+#include "slamnav/sim/OptimalPath.h"
+
+namespace slamnav::sim {
+
+std::optional<double> RunResult::pathRatio() const {
+  if (!optimal_length_m || *optimal_length_m <= 0) return std::nullopt;
+  return path_length_m / *optimal_length_m;
+}
+
+namespace {
+
+double threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+// Start -> goal 1 -> goal 2 ... on the map inflated by the inscribed radius.
+std::optional<OptimalPath> referencePath(const WorldMap& world, const Scenario& s) {
+  const auto distance = obstacleDistance(world);
+  const Shape2 body = s.robot.shape();
+  const double radius = body.isCircle() ? body.radius() : -body.signedDistance({0, 0});
+  OptimalPath total;
+  Eigen::Vector2d from = s.T_world_start().translation();
+  for (const auto& g : s.goals()) {
+    const auto leg = shortestGridPath(world, distance, radius, from, {g.x, g.y});
+    if (!leg) return std::nullopt;
+    total.length_m += leg->length_m;
+    total.cells.insert(total.cells.end(), leg->cells.begin(), leg->cells.end());
+    from = {g.x, g.y};
+  }
+  return total;
+}
+
+// Everything measured while the run goes on.
+struct RunMeter {
+  RunResult result;
+  PathDrawing drawing;
+  bool touching = false;
+  double cpu_total_ms = 0;
+
+  void sample(const Simulator& sim, const SimRobotInterface& robot, double dt_s) {
+    const auto& T = sim.robot().T_world_base();
+    if (!drawing.driven.empty()) result.path_length_m += (T.translation() - drawing.driven.back()).norm();
+    drawing.driven.push_back(T.translation());
+    drawing.believed.push_back(robot.lastReportedPose().translation());
+    result.max_pose_error_m =
+        std::max(result.max_pose_error_m, (robot.lastReportedPose().translation() - T.translation()).norm());
+    const Clearance c = sim.clearance();
+    result.min_clearance_m = std::min(result.min_clearance_m, c.min());
+    if (c.in_collision) {
+      result.time_in_collision_s += dt_s;
+      if (!touching) {
+        ++result.collisions;
+        drawing.collisions.push_back(T.translation());
+      }
+    }
+    touching = c.in_collision;
+  }
+  void cycle(double cpu_ms) {
+    ++result.cycles;
+    cpu_total_ms += cpu_ms;
+    result.cpu_ms_max = std::max(result.cpu_ms_max, cpu_ms);
+  }
+};
+
+// Outcome of the run as judged against ground truth and the scenario's expectation.
+void judge(RunResult& r, const NavStatus& status, const Scenario& s, const Simulator& sim) {
+  const auto goal = s.goals().back();
+  r.final_goal_error_m = (sim.robot().T_world_base().translation() - Eigen::Vector2d(goal.x, goal.y)).norm();
+  if (status.state == NavState::Arrived) {
+    // The navigator judges arrival on the pose it is given; allow for its error.
+    const double slack = s.scenario.goal_tolerance_m + 0.25;
+    r.outcome = r.final_goal_error_m <= slack ? "arrived" : "failed";
+    char why[96];
+    std::snprintf(why, sizeof why, "reported arrival %.2f m from the goal", r.final_goal_error_m);
+    if (r.outcome == "failed") r.reason = why;
+  } else if (status.state == NavState::Failed) {
+    r.outcome = "failed";
+    r.reason = status.reason;
+  } else {
+    r.outcome = "timeout";
+    r.reason = "time limit " + std::to_string(static_cast<int>(s.scenario.time_limit_s)) + " s";
+  }
+  r.expected = s.scenario.expect == "arrive" ? r.outcome == "arrived" : r.outcome == "failed";
+}
+
+void writeMetrics(const std::string& path, const RunResult& r) {
+  auto j = common::Json::object();
+  j["scenario"] = r.scenario;
+  j["navigator"] = r.navigator;
+  j["outcome"] = r.outcome;
+  j["reason"] = r.reason;
+  j["expected"] = r.expected;
+  j["time_s"] = r.time_s;
+  j["path_length_m"] = r.path_length_m;
+  j["optimal_length_m"] = r.optimal_length_m ? common::Json(*r.optimal_length_m) : common::Json();
+  j["min_clearance_m"] = r.min_clearance_m;
+  j["collisions"] = r.collisions;
+  j["time_in_collision_s"] = r.time_in_collision_s;
+  j["final_goal_error_m"] = r.final_goal_error_m;
+  j["max_pose_error_m"] = r.max_pose_error_m;
+  j["cpu_ms_mean"] = r.cpu_ms_mean;
+  j["cpu_ms_max"] = r.cpu_ms_max;
+  j["cycles"] = r.cycles;
+  auto& events = j["events"] = common::Json::array();
+  for (const auto& e : r.events) events.push(std::to_string(e.t_s) + " s: " + e.what);
+  common::writeFileAtomically(path, j.dump() + "\n");
+}
+
+void writeOutputs(const RunOptions& o, const Scenario& s, const WorldMap& world, RunMeter& m) {
+  if (o.write_image) writePathImage(o.output_dir + "/path.png", world, m.drawing);
+  writeMetrics(o.output_dir + "/metrics.json", m.result);
+  s.effective.save(o.output_dir + "/effective.ini");
+}
+
+}  // namespace
+
+RunResult runScenario(const Scenario& s, const NavigatorFactory& factory, const RunOptions& o) {
+  // 1. The world and its reference path.
+  const WorldMap world = WorldMap::load(s.map_path);
+  RunMeter m;
+  m.result.scenario = s.name;
+  m.result.min_clearance_m = Simulator::kClearanceSearchM;
+  const auto reference = referencePath(world, s);
+  if (reference) {
+    m.result.optimal_length_m = reference->length_m;
+    m.drawing.reference = reference->cells;
+  }
+  for (const auto& g : s.goals()) m.drawing.goals.emplace_back(g.x, g.y);
+  // 2. Simulator, robot interface and the simulated clock.
+  Simulator sim(world, s.robot, s.odometry, s.lidar, s.movingObstacles(), s.T_world_start());
+  SimRobotInterface robot(sim, poseSourceFromName(s.scenario.pose_source), s.localization);
+  if (o.localizer) robot.setLocalizer(o.localizer);
+  mrpt::Clock::setSimulatedTime(mrpt::Clock::fromDouble(sim.stamp()));
+  mrpt::Clock::setActiveClock(mrpt::Clock::Simulated);
+  if (!o.output_dir.empty()) common::ensureDirectory(o.output_dir);
+  std::unique_ptr<RunRecorder> rawlog;
+  if (!o.output_dir.empty() && o.write_rawlog) rawlog = std::make_unique<RunRecorder>(o.output_dir + "/run.rawlog");
+  // 3. The navigator under test.
+  auto nav = factory(robot);
+  m.result.navigator = nav->name();
+  nav->start({s.goals(), &world, s.robot, s.T_world_start()});
+  // 4. Fixed-period loop: sense (cached scan), navigator cycle, physics.
+  NavStatus status;
+  const double dt = s.scenario.dt_s;
+  const double obstacle_snapshot_s = std::max(dt, s.scenario.time_limit_s / 8);
+  while (sim.time() < s.scenario.time_limit_s) {
+    mrpt::Clock::setSimulatedTime(mrpt::Clock::fromDouble(sim.stamp()));
+    sim.scan();
+    if (rawlog) rawlog->record(sim);
+    const double t0 = threadCpuMs();
+    status = nav->step();
+    m.cycle(threadCpuMs() - t0);
+    if (std::fmod(sim.time() + 1e-9, obstacle_snapshot_s) < dt)
+      for (const auto& shape : sim.obstacleShapesNow()) m.drawing.obstacles.push_back(shape);
+    if (status.state != NavState::Running) break;
+    sim.step(dt);
+    m.sample(sim, robot, dt);
+  }
+  // 5. Judge and write.
+  m.result.time_s = sim.time();
+  m.result.cpu_ms_mean = m.result.cycles ? m.cpu_total_ms / m.result.cycles : 0;
+  m.result.events = robot.events();
+  judge(m.result, status, s, sim);
+  mrpt::Clock::setActiveClock(mrpt::Clock::Realtime);
+  if (rawlog) rawlog->commit();
+  if (!o.output_dir.empty()) writeOutputs(o, s, world, m);
+  return m.result;
+}
+
+}  // namespace slamnav::sim

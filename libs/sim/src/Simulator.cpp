@@ -1,0 +1,74 @@
+#include "slamnav/sim/Simulator.h"
+
+#include <mrpt/obs/CObservation2DRangeScan.h>
+
+#include <algorithm>
+
+namespace slamnav::sim {
+
+void RobotParams::validate() const {
+  if (!footprint.empty() && (footprint.size() < 6 || footprint.size() % 2 != 0))
+    throw config::InvalidParam("footprint", "needs at least 3 x y pairs");
+}
+
+Shape2 RobotParams::shape() const {
+  if (footprint.empty()) return Shape2::circle({0, 0}, radius_m);
+  std::vector<Eigen::Vector2d> v;
+  for (size_t i = 0; i + 1 < footprint.size(); i += 2) v.emplace_back(footprint[i], footprint[i + 1]);
+  return Shape2::polygon(std::move(v));
+}
+
+Simulator::Simulator(WorldMap world, const RobotParams& robot, const OdometryNoiseParams& odometry,
+                     const LidarParams& lidar, std::vector<MovingObstacle> obstacles, const common::Pose2& T_world_base0)
+    : world_(std::move(world)),
+      footprint_(robot.shape()),
+      robot_(robot.limits, odometry, T_world_base0),
+      lidar_(lidar),
+      obstacles_(std::move(obstacles)) {}
+
+void Simulator::step(double dt_s) {
+  robot_.step(dt_s);
+  time_s_ += dt_s;
+}
+
+std::vector<Shape2> Simulator::obstacleShapesNow() const {
+  std::vector<Shape2> out;
+  for (const auto& o : obstacles_)
+    if (auto s = o.shapeAt(time_s_)) out.push_back(*s);
+  return out;
+}
+
+std::shared_ptr<mrpt::obs::CObservation2DRangeScan> Simulator::scan() {
+  if (scan_ && scan_time_s_ == time_s_) return scan_;
+  scan_ = lidar_.scan(world_, robot_.T_world_base(), obstacleShapesNow(), stamp());
+  scan_time_s_ = time_s_;
+  return scan_;
+}
+
+Clearance Simulator::clearance() const {
+  const auto& T = robot_.T_world_base();
+  const Shape2 body = footprint_.transformed(T.x, T.y, T.yaw);
+  Clearance c;
+  c.static_m = c.dynamic_m = kClearanceSearchM;
+  // Occupied cells count as discs of half a cell around their centres.
+  const double half_cell = 0.5 * world_.resolution();
+  for (const auto& p : world_.occupiedNear(body.center(), body.boundingRadius() + kClearanceSearchM))
+    c.static_m = std::min(c.static_m, body.signedDistance(p) - half_cell);
+  if (c.static_m <= 0) {
+    c.in_collision = true;
+    c.touching = "map";
+  }
+  for (const auto& o : obstacles_) {
+    const auto s = o.shapeAt(time_s_);
+    if (!s) continue;
+    const double d = body.distanceTo(*s);
+    if (d < c.dynamic_m) c.dynamic_m = d;
+    if (d <= 0 && !c.in_collision) {
+      c.in_collision = true;
+      c.touching = o.name();
+    }
+  }
+  return c;
+}
+
+}  // namespace slamnav::sim

@@ -1,0 +1,124 @@
+// bench_navigation [--only NAME] [--out DIR] [--no-docs]: runs every
+// scenarios/*.ini with each navigator and writes the comparison table into
+// docs/benchmarks.md (section "navigation"). Outputs per run in
+// DIR/<scenario>/<navigator>/: run.rawlog, path.png, metrics.json, effective.ini.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "slamnav/common/AtomicFile.h"
+#include "slamnav/common/Error.h"
+#include "slamnav/common/MarkedSection.h"
+#include "slamnav/sim/MrptReactiveNavigator.h"
+#include "slamnav/sim/ScenarioRunner.h"
+
+using namespace slamnav;
+
+namespace {
+
+struct Contender {
+  std::string key;  ///< folder name
+  sim::NavigatorFactory factory;
+};
+
+struct Args {
+  std::string only, out = "bench-navigation-out";
+  bool docs = true;
+};
+
+Args parseArgs(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string s = argv[i];
+    if (s == "--only" && i + 1 < argc) a.only = argv[++i];
+    else if (s == "--out" && i + 1 < argc) a.out = argv[++i];
+    else if (s == "--no-docs") a.docs = false;
+    else throw common::UsageError("usage: bench_navigation [--only NAME] [--out DIR] [--no-docs]");
+  }
+  return a;
+}
+
+std::vector<std::string> scenarioFiles(const std::string& only) {
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(SLAMNAV_SOURCE_DIR) + "/scenarios"))
+    if (e.path().extension() == ".ini" && (only.empty() || e.path().stem() == only)) files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+std::string row(const sim::RunResult& r, const sim::Scenario& s) {
+  std::ostringstream o;
+  const std::string outcome = r.outcome + (r.outcome == "arrived" ? "" : " (" + r.reason + ")");
+  o << "| " << s.name << " | " << s.scenario.expect << " | " << r.navigator << " | " << (r.expected ? "yes" : "**no**")
+    << " | " << outcome << " | " << r.collisions << " | " << (r.arrived() ? fmt("%.1f", r.time_s) : "–") << " | "
+    << fmt("%.1f", r.path_length_m) << " / " << (r.optimal_length_m ? fmt("%.1f", *r.optimal_length_m) : "no path")
+    << " | " << (r.pathRatio() && r.arrived() ? fmt("%.2f", *r.pathRatio()) : "–") << " | "
+    << fmt("%.2f", r.min_clearance_m) << " | " << fmt("%.1f", r.cpu_ms_mean) << " / " << fmt("%.0f", r.cpu_ms_max)
+    << " |\n";
+  return o.str();
+}
+
+std::string table(const std::vector<std::string>& rows, const std::vector<Contender>& contenders,
+                  const std::vector<int>& successes, size_t n_scenarios) {
+  std::ostringstream o;
+  o << "## Navigation: scenario suite in the 2D simulator\n\n"
+    << "Reproduce: `build/bin/bench_navigation` (all `scenarios/*.ini`; outputs in `bench-navigation-out/`).\n"
+    << "Simulated time at the scenario's fixed period; differential-drive robot with acceleration limits, "
+       "odometry noise, lidar with range noise, moving obstacles in the scan. Optimal length: exact 8-connected "
+       "grid Dijkstra on the map inflated by the robot radius (a grid path, so a smooth path can be a few % "
+       "shorter). Clearance: footprint to the nearest occupied cell or moving obstacle, capped at 2 m. CPU: "
+       "navigator cycle, mean / max ms.\n\n"
+    << "| navigator | scenarios as expected |\n|---|---|\n";
+  for (size_t i = 0; i < contenders.size(); ++i)
+    o << "| " << contenders[i].key << " | " << successes[i] << " / " << n_scenarios << " |\n";
+  o << "| slamnav navigator | not wired yet (libs/navigation) |\n\n"
+    << "| scenario | expect | navigator | as expected | outcome | collisions | time to goal s | path / optimal m "
+       "| ratio | min clearance m | cpu ms |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : rows) o << r;
+  return o.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const Args args = parseArgs(argc, argv);
+    sim::MrptReactiveOptions alone, planned;
+    alone.ptg_cache_dir = planned.ptg_cache_dir = args.out + "/ptg_cache";
+    planned.use_planner = true;
+    const std::vector<Contender> contenders = {{"mrpt_reactive", sim::mrptReactiveFactory(alone)},
+                                               {"mrpt_reactive_planner", sim::mrptReactiveFactory(planned)}};
+    common::ensureDirectory(args.out + "/ptg_cache");
+    std::vector<std::string> rows;
+    std::vector<int> successes(contenders.size(), 0);
+    const auto files = scenarioFiles(args.only);
+    for (const auto& file : files) {
+      const auto scenario = sim::loadScenario(file);
+      for (size_t i = 0; i < contenders.size(); ++i) {
+        sim::RunOptions o;
+        o.output_dir = args.out + "/" + scenario.name + "/" + contenders[i].key;
+        const auto r = sim::runScenario(scenario, contenders[i].factory, o);
+        successes[i] += r.expected;
+        rows.push_back(row(r, scenario));
+        std::printf("%s", rows.back().c_str());
+        std::fflush(stdout);
+      }
+    }
+    if (args.docs && args.only.empty())
+      common::replaceMarkedSection(std::string(SLAMNAV_SOURCE_DIR) + "/docs/benchmarks.md", "navigation",
+                                   table(rows, contenders, successes, files.size()));
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_navigation: %s\n", e.what());
+    return 1;
+  }
+}
