@@ -1,0 +1,36 @@
+// A likelihood field of a point set, exp(-d^2 / 2 sigma^2) with d the distance
+// to the nearest point, plus its max-pyramid: level h holds the maximum over
+// the 2^h x 2^h cells starting at each cell (upper bounds for branch-and-bound,
+// Hess et al., "Real-time loop closure in 2D LIDAR SLAM", ICRA 2016, sec. V).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "slamnav/odometry/Scan.h"
+
+namespace slamnav::odometry {
+
+class LikelihoodGrid {
+ public:
+  /// Covers the points' bounding box grown by `margin_m`.
+  LikelihoodGrid(const Points2& points, double resolution_m, double sigma_m, double margin_m, int levels);
+
+  double resolution() const { return res_; }
+  int levels() const { return int(pyramid_.size()); }
+  /// Cell of a target-frame point (may lie outside the grid).
+  Eigen::Vector2i cellOf(const Eigen::Vector2d& p) const;
+  /// Value at level h for cell (ix, iy); 0 outside.
+  float at(int h, int ix, int iy) const {
+    if (ix < 0 || iy < 0 || ix >= width_ || iy >= height_) return 0.f;
+    return pyramid_[std::size_t(h)][std::size_t(iy) * std::size_t(width_) + std::size_t(ix)];
+  }
+
+ private:
+  double res_;
+  Eigen::Vector2d origin_;
+  int width_ = 0, height_ = 0;
+  std::vector<std::vector<float>> pyramid_;
+};
+
+}  // namespace slamnav::odometry

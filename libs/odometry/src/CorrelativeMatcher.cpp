@@ -1,0 +1,127 @@
+#include "slamnav/odometry/CorrelativeMatcher.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "slamnav/odometry/IcpMatcher.h"
+
+namespace slamnav::odometry {
+
+namespace {
+struct Candidate {
+  int angle = 0, dx = 0, dy = 0;
+  float score = 0.f;
+};
+
+// Cells of the source points for every yaw of the search.
+struct RotatedScans {
+  std::vector<double> yaw;
+  std::vector<std::vector<Eigen::Vector2i>> cells;
+};
+
+RotatedScans rotate(const Points2& src, const LikelihoodGrid& grid, const common::Pose2& guess,
+                    const WideSearchParams& p) {
+  // Step so that a point at the 90th-percentile range moves by about one cell.
+  std::vector<double> r;
+  for (const auto& q : src) r.push_back(q.norm());
+  std::nth_element(r.begin(), r.begin() + long(r.size() * 9 / 10), r.end());
+  const double reach = std::max(r[r.size() * 9 / 10], 1.0);
+  const double step = std::acos(std::max(-1.0, 1.0 - p.resolution_m * p.resolution_m / (2 * reach * reach)));
+  const double window = p.angular_window_deg * M_PI / 180.0;
+  const int n = int(std::ceil(window / step));
+  RotatedScans out;
+  for (int k = -n; k <= n; ++k) {
+    const common::Pose2 T(guess.x, guess.y, guess.yaw + k * step);
+    std::vector<Eigen::Vector2i> c;
+    c.reserve(src.size());
+    for (const auto& q : src) c.push_back(grid.cellOf(T * q));
+    out.yaw.push_back(guess.yaw + k * step);
+    out.cells.push_back(std::move(c));
+  }
+  return out;
+}
+
+float score(const LikelihoodGrid& g, const std::vector<Eigen::Vector2i>& cells, int h, int dx, int dy) {
+  float s = 0.f;
+  for (const auto& c : cells) s += g.at(h, c.x() + dx, c.y() + dy);
+  return s / float(cells.size());
+}
+
+struct Search {
+  const LikelihoodGrid& grid;
+  const RotatedScans& scans;
+  int window;
+  Candidate best;
+  std::size_t nodes = 0;
+
+  // Depth-first, best child first; prune whatever cannot beat the best leaf.
+  void branch(std::vector<Candidate> cands, int h) {
+    std::sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+    for (const Candidate& c : cands) {
+      if (c.score <= best.score) return;
+      if (h == 0) {
+        best = c;
+        continue;
+      }
+      const int s = 1 << (h - 1);
+      std::vector<Candidate> kids;
+      for (int oy : {0, s})
+        for (int ox : {0, s}) {
+          const int dx = c.dx + ox, dy = c.dy + oy;
+          if (dx > window || dy > window) continue;
+          kids.push_back({c.angle, dx, dy, score(grid, scans.cells[std::size_t(c.angle)], h - 1, dx, dy)});
+          ++nodes;
+        }
+      branch(std::move(kids), h - 1);
+    }
+  }
+};
+}  // namespace
+
+CorrelativeMatcher::CorrelativeMatcher(const WideSearchParams& params, const MatcherParams& refine)
+    : params_(params), refine_(refine) {}
+
+LikelihoodGrid CorrelativeMatcher::gridFor(const Points2& target_points) const {
+  const double margin = params_.linear_window_m + 3 * params_.sigma_m;
+  return LikelihoodGrid(target_points, params_.resolution_m, params_.sigma_m, margin, params_.levels);
+}
+
+WideSearchResult CorrelativeMatcher::search(const Points2& source, const LikelihoodGrid& grid,
+                                            const common::Pose2& guess) const {
+  WideSearchResult out;
+  out.T_target_source = guess;
+  if (source.empty()) return out;
+  const RotatedScans scans = rotate(source, grid, guess, params_);
+  const int w = int(std::ceil(params_.linear_window_m / grid.resolution()));
+  const int top = grid.levels() - 1, step = 1 << top;
+  Search s{grid, scans, w, Candidate{0, 0, 0, float(params_.min_score)}};
+  std::vector<Candidate> roots;
+  for (int a = 0; a < int(scans.yaw.size()); ++a)
+    for (int dy = -w; dy <= w; dy += step)
+      for (int dx = -w; dx <= w; dx += step) roots.push_back({a, dx, dy, score(grid, scans.cells[std::size_t(a)], top, dx, dy)});
+  s.nodes = roots.size();
+  s.branch(std::move(roots), top);
+  out.nodes = s.nodes;
+  out.found = s.best.score > params_.min_score;
+  if (!out.found) return out;
+  out.score = s.best.score;
+  out.T_target_source = common::Pose2(guess.x + s.best.dx * grid.resolution(), guess.y + s.best.dy * grid.resolution(),
+                                      scans.yaw[std::size_t(s.best.angle)]);
+  return out;
+}
+
+WideMatchResult CorrelativeMatcher::match(const Points2& source, const MatchTarget& target,
+                                          const common::Pose2& guess) const {
+  WideMatchResult out;
+  out.search = search(source, gridFor(target.points()), guess);
+  if (!out.search.found) {
+    out.match.T_target_source = guess;
+    out.match.status = source.empty() || target.empty() ? MatchStatus::TooFewPoints : MatchStatus::NoCandidate;
+    return out;
+  }
+  const IcpMatcher icp(refine_, /*point_to_line=*/true);
+  out.match = icp.match(source, target, out.search.T_target_source, params_.refine_correspondence_m);
+  return out;
+}
+
+}  // namespace slamnav::odometry

@@ -1,0 +1,93 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "CarmenLog.h"
+#include "SyntheticWorld.h"
+#include "slamnav/odometry/CorrelativeMatcher.h"
+#include "slamnav/odometry/IcpMatcher.h"
+#include "slamnav/odometry/ScanPreprocessor.h"
+
+using namespace slamnav;
+using namespace slamnav::odometry;
+using namespace slamnav::odometry::test;
+
+// A guess 2.3 m and 35 deg off: outside ICP's basin, inside the search window.
+TEST(CorrelativeMatcher, RecoversAFarOffGuessWhereIcpDoesNot) {
+  const World w = room();
+  const MatchTarget target(sampleWalls(w, 0.02));
+  const common::Pose2 T_true(0.4, -0.3, 0.1);
+  const Points2 src = castScan(w, T_true, 360, 2 * M_PI);
+  const common::Pose2 guess(T_true.x - 1.8, T_true.y + 1.4, T_true.yaw - 35 * M_PI / 180);
+
+  const MatchResult icp = IcpMatcher(MatcherParams{}, true).match(src, target, guess);
+  const common::Pose2 icp_err = common::between(T_true, icp.T_target_source);
+  EXPECT_TRUE(!icp.success() || std::hypot(icp_err.x, icp_err.y) > 0.1);
+
+  WideSearchParams p;
+  p.linear_window_m = 2.5;
+  p.angular_window_deg = 45;
+  const CorrelativeMatcher wide(p, MatcherParams{});
+  const WideMatchResult r = wide.match(src, target, guess);
+  ASSERT_TRUE(r.search.found);
+  ASSERT_TRUE(r.match.success()) << toString(r.match.status);
+  EXPECT_NEAR(r.search.T_target_source.x, T_true.x, 0.1);  // grid pose: within a couple of cells
+  EXPECT_NEAR(r.match.T_target_source.x, T_true.x, 1e-3);
+  EXPECT_NEAR(r.match.T_target_source.y, T_true.y, 1e-3);
+  EXPECT_NEAR(r.match.T_target_source.yaw, T_true.yaw, 1e-3);
+  EXPECT_GT(r.search.score, 0.8);
+}
+
+TEST(CorrelativeMatcher, BranchAndBoundEqualsExhaustiveSearch) {
+  const World w = room();
+  const Points2 tgt = sampleWalls(w, 0.05);
+  const Points2 src = castScan(w, common::Pose2(0.2, 0.1, 0.05), 90, 2 * M_PI);
+  WideSearchParams p;
+  p.linear_window_m = 0.5;
+  p.angular_window_deg = 6;
+  p.min_score = 0.0;
+  WideSearchParams flat = p;
+  flat.levels = 1;  // no pyramid: every candidate scored
+  const CorrelativeMatcher bnb(p, MatcherParams{}), full(flat, MatcherParams{});
+  const WideSearchResult a = bnb.search(src, bnb.gridFor(tgt), {}), b = full.search(src, full.gridFor(tgt), {});
+  ASSERT_TRUE(a.found && b.found);
+  EXPECT_NEAR(a.score, b.score, 1e-6);
+  EXPECT_NEAR(a.T_target_source.x, b.T_target_source.x, 1e-9);
+  EXPECT_NEAR(a.T_target_source.yaw, b.T_target_source.yaw, 1e-9);
+  EXPECT_LT(a.nodes, b.nodes / 4);  // the bounds prune most of the tree
+}
+
+TEST(CorrelativeMatcher, WrongPlaceGivesNoCandidate) {
+  const MatchTarget target(sampleWalls(room(), 0.02));
+  const World elsewhere = {{{-20, -0.5}, {20, -0.5}}, {{-20, 0.5}, {20, 0.5}}};  // a narrow corridor
+  WideSearchParams p;
+  p.min_score = 0.6;
+  const WideMatchResult r = CorrelativeMatcher(p, MatcherParams{}).match(castScan(elsewhere, {}, 360, 2 * M_PI, 10), target, {});
+  EXPECT_FALSE(r.match.success()) << toString(r.match.status) << " score " << r.search.score;
+}
+
+// Real data: consecutive Intel scans with the odometry guess spoiled by
+// 1.5 m and 25 deg (a loop candidate's typical error); the search then ICP
+// must land on the ground-truth relative pose.
+TEST(CorrelativeMatcher, IntelScansFromAFarOffGuess) {
+  const std::string dir = std::string(SLAMNAV_SHARED_DATASETS) + "/carmen/";
+  const auto scans = readFlaser(dir + "intel.log.gz", 40);
+  const auto gt = readTum(dir + "intel.gt.tum");
+  const PreprocessParams pre;
+  WideSearchParams p;
+  p.linear_window_m = 2.0;
+  p.angular_window_deg = 35;
+  const CorrelativeMatcher wide(p, MatcherParams{});
+  int ok = 0, tried = 0;
+  for (std::size_t i = 0; i + 1 < scans.size(); i += 2, ++tried) {
+    const common::Pose2 truth = common::between(gt.at(scans[i].stamp_s), gt.at(scans[i + 1].stamp_s));
+    const common::Pose2 spoil(i % 4 ? 1.2 : -1.2, i % 3 ? -0.9 : 0.9, i % 4 ? 25 * M_PI / 180 : -25 * M_PI / 180);
+    const MatchTarget target(preprocessScan(toPolar(scans[i]), pre));
+    const WideMatchResult r = wide.match(preprocessScan(toPolar(scans[i + 1]), pre), target, truth * spoil);
+    const common::Pose2 e = common::between(truth, r.match.T_target_source);
+    ok += r.match.success() && std::hypot(e.x, e.y) < 0.1 && std::abs(e.yaw) < 2 * M_PI / 180;
+  }
+  std::cout << "Intel, guess 1.5 m / 25 deg off: " << ok << " of " << tried << " recovered\n";
+  EXPECT_GE(ok, tried * 9 / 10) << ok << " of " << tried;
+}
