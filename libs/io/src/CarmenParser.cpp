@@ -146,6 +146,16 @@ CarmenOdom parseOdom(Cursor& c) {
   return o;
 }
 
+CarmenImu parseImu(Cursor& c) {
+  CarmenImu m;
+  for (double& a : m.acc_mps2) a = c.finite("acceleration");
+  for (double& q : m.quat_wxyz) q = c.finite("quaternion");
+  for (double& b : m.mag) b = c.finite("magnetometer");
+  for (double& w : m.gyro_radps) w = c.finite("gyro");
+  readTrailer(c, m);
+  return m;
+}
+
 }  // namespace
 
 CarmenLine parseCarmenLine(const std::string& line) {
@@ -157,7 +167,7 @@ CarmenLine parseCarmenLine(const std::string& line) {
   const std::string type = line.substr(b, e - b);
   const bool raw_laser = type.size() == 9 && type.compare(0, 8, "RAWLASER") == 0 && type[8] >= '1' && type[8] <= '4';
   const bool known = type == "FLASER" || type == "RLASER" || type == "ROBOTLASER1" || raw_laser || type == "ODOM" ||
-                     type == "PARAM";
+                     type == "IMU" || type == "PARAM";
   if (!known) return CarmenUnknown{type};
   Cursor c(line, type);
   c.word();  // the type itself
@@ -165,6 +175,7 @@ CarmenLine parseCarmenLine(const std::string& line) {
   if (type == "ROBOTLASER1") return parseRobotLaser(c);
   if (raw_laser) return parseRawLaser(c, type);
   if (type == "ODOM") return parseOdom(c);
+  if (type == "IMU") return parseImu(c);
   CarmenParam p;
   p.name = c.word();
   p.value = c.word();

@@ -1,7 +1,9 @@
 // CARMEN logs, plain or gzip, line by line: lasers become CObservation2DRangeScan
-// (true geometry, see CarmenGeometry.h), ODOM becomes CObservationOdometry,
+// (true geometry, see CarmenGeometry.h), ODOM becomes CObservationOdometry, IMU
+// becomes CObservationIMU,
 // PARAM lines configure the lasers that follow, other line types are counted.
 #include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/obs/CObservationIMU.h>
 #include <mrpt/obs/CObservationOdometry.h>
 #include <mrpt/poses/CPose3D.h>
 
@@ -42,6 +44,7 @@ SourceMeasurement laserMeasurement(const CarmenLaser& laser, const CarmenScanGeo
     scan->setScanRangeValidity(i, r > params.min_range_m && r > 0.0f && r < g.max_range_m);
   }
   SourceMeasurement s = adaptObservation(scan, line);
+  s.m.stamp_s = laser.stamp_s;  // exact, not rounded to MRPT's 100 ns ticks
   s.invalid_values = invalid;
   if (laser.has_poses) s.m.odometry = laser.robot_pose;
   return s;
@@ -55,7 +58,28 @@ SourceMeasurement odomMeasurement(const CarmenOdom& odom, std::size_t line) {
   o->hasVelocities = true;
   o->velocityLocal.vx = odom.tv_mps;
   o->velocityLocal.omega = odom.rv_radps;
-  return adaptObservation(o, line);
+  SourceMeasurement s = adaptObservation(o, line);
+  s.m.stamp_s = odom.stamp_s;
+  return s;
+}
+
+SourceMeasurement imuMeasurement(const CarmenImu& imu, std::size_t line) {
+  auto o = std::make_shared<CObservationIMU>();
+  o->sensorLabel = "IMU";
+  o->timestamp = mrpt::Clock::fromDouble(imu.stamp_s);
+  const TIMUDataIndex acc[3] = {IMU_X_ACC, IMU_Y_ACC, IMU_Z_ACC};
+  const TIMUDataIndex gyro[3] = {IMU_WX, IMU_WY, IMU_WZ};
+  const TIMUDataIndex mag[3] = {IMU_MAG_X, IMU_MAG_Y, IMU_MAG_Z};
+  const TIMUDataIndex quat[4] = {IMU_ORI_QUAT_W, IMU_ORI_QUAT_X, IMU_ORI_QUAT_Y, IMU_ORI_QUAT_Z};
+  for (int i = 0; i < 3; ++i) {
+    o->set(acc[i], imu.acc_mps2[i]);
+    o->set(gyro[i], imu.gyro_radps[i]);
+    o->set(mag[i], imu.mag[i]);
+  }
+  for (int i = 0; i < 4; ++i) o->set(quat[i], imu.quat_wxyz[i]);
+  SourceMeasurement s = adaptObservation(o, line);
+  s.m.stamp_s = imu.stamp_s;
+  return s;
 }
 
 /// CARMEN message names are short upper-case identifiers (SYNC, TRUEPOS, NMEAGGA, ...).
@@ -89,6 +113,8 @@ class CarmenSource : public RecordSource {
       out.push_back(laserMeasurement(*laser, carmenScanGeometry(*laser, params_, log_params_), params_, n));
     } else if (auto* odom = std::get_if<CarmenOdom>(&parsed)) {
       out.push_back(odomMeasurement(*odom, n));
+    } else if (auto* imu = std::get_if<CarmenImu>(&parsed)) {
+      out.push_back(imuMeasurement(*imu, n));
     } else if (auto* p = std::get_if<CarmenParam>(&parsed)) {
       log_params_[p->name] = p->value;
     } else if (auto* u = std::get_if<CarmenUnknown>(&parsed)) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/obs/CObservationIMU.h>
 
 #include <filesystem>
 #include <fstream>
@@ -92,4 +93,22 @@ TEST(CarmenStream, CutLastLineIsATruncation) {
       },
       common::TruncatedInputError);
   EXPECT_EQ(delivered, 4u);
+}
+
+TEST(CarmenStream, ImuLinesBecomeImuMeasurementsForTheAssociation) {
+  std::string text = "FLASER 4 1 2 3 4 0 0 0 0 0 0 10.05 nohost 0\n";
+  for (int i = 0; i < 10; ++i)
+    text += "IMU 0.1 0.2 9.8 1 0 0 0 0.3 0.1 0.5 0.01 0.02 0.03 " + std::to_string(10.0 + 0.02 * i) + " host 0\n";
+  io::MeasurementStream s(writeText("slamnav_io_imu.log", text), io::IngestParams{});
+  const auto first = s.next();
+  ASSERT_TRUE(first);
+  const auto b = s.imuBracket(10.05);
+  ASSERT_TRUE(b.complete());
+  EXPECT_NEAR(b.before->stamp_s, 10.04, 1e-9);
+  EXPECT_NEAR(b.after->stamp_s, 10.06, 1e-9);
+  const auto& imu = dynamic_cast<const mrpt::obs::CObservationIMU&>(*b.after->obs);
+  EXPECT_DOUBLE_EQ(imu.get(mrpt::obs::IMU_Z_ACC), 9.8);
+  EXPECT_DOUBLE_EQ(imu.get(mrpt::obs::IMU_WZ), 0.03);
+  EXPECT_DOUBLE_EQ(imu.get(mrpt::obs::IMU_ORI_QUAT_W), 1.0);
+  EXPECT_EQ(b.after->kind, io::SensorKind::Imu);
 }

@@ -1,4 +1,4 @@
-// CARMEN log lines (FLASER, RLASER, ROBOTLASER1, RAWLASER1-4, ODOM, PARAM) parsed into
+// CARMEN log lines (FLASER, RLASER, ROBOTLASER1, RAWLASER1-4, ODOM, IMU, PARAM) parsed into
 // plain values. Pure: one line of text in, one record out. Our own reader
 // because MRPT's carmen_log_parse_line loses the stamps (see MRPT-NOTES).
 #pragma once
@@ -40,6 +40,17 @@ struct CarmenOdom {
   double logger_stamp_s = 0;
 };
 
+/// IMU accX accY accZ q0 q1 q2 q3 magX magY magZ gyroX gyroY gyroZ ipc_timestamp host logger_timestamp
+struct CarmenImu {
+  double acc_mps2[3] = {0, 0, 0};
+  double quat_wxyz[4] = {1, 0, 0, 0};  ///< q0 is the scalar part (Xsens convention)
+  double mag[3] = {0, 0, 0};
+  double gyro_radps[3] = {0, 0, 0};
+  double stamp_s = 0;
+  std::string host;
+  double logger_stamp_s = 0;
+};
+
 struct CarmenParam {
   std::string name, value;
 };
@@ -52,10 +63,10 @@ struct CarmenUnknown {
 /// Blank line or comment ('#').
 struct CarmenBlank {};
 
-using CarmenLine = std::variant<CarmenBlank, CarmenLaser, CarmenOdom, CarmenParam, CarmenUnknown>;
+using CarmenLine = std::variant<CarmenBlank, CarmenLaser, CarmenOdom, CarmenImu, CarmenParam, CarmenUnknown>;
 
 /// Parse one line (without its newline). Throws CarmenSyntaxError for a
-/// FLASER/RLASER/ROBOTLASER1/RAWLASERn/ODOM/PARAM line that does not parse.
+/// FLASER/RLASER/ROBOTLASER1/RAWLASERn/ODOM/IMU/PARAM line that does not parse.
 CarmenLine parseCarmenLine(const std::string& line);
 
 }  // namespace slamnav::io
