@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
   md << "### Global planner: A* (slamnav) vs `mrpt::nav::PlannerSimple2D` — one run, same maps, same machine\n\n"
         "Reproduce: `cmake --build build --target bench_planning && build/bin/bench_planning`.\n"
         "Circular robot r = 0.3 m for both (PlannerSimple2D `robotRadius` = 0.3, `minStepInReturnedPath` = one cell).\n"
-        "Ours: cost-aware A* (cost_weight 3, inflation 1 m) + smoothing; PlannerSimple2D's time includes its own\n"
+        "Ours: cost-aware A* (default cost_weight 1, inflation 1 m, scaling 3/m) + smoothing; PlannerSimple2D's time includes its own\n"
         "obstacle growing, so our one-off costmap build is listed separately and in the \"with build\" ratio.\n"
         "\"optimal\" = geometric shortest 8-connected path (A* cost_weight 0) after any-angle shortcutting.\n\n";
   md << bench::runPlannerBench({officeMap(), malagaMap()}, kRobotRadius) << "\n";

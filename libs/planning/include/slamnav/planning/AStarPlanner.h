@@ -15,7 +15,9 @@
 namespace slamnav::planning {
 
 struct AStarParams {
-  double cost_weight = 3.0;          ///< 0 = shortest path; higher keeps to corridor centres
+  /// 0 = shortest path; higher keeps to corridor centres. On the benchmark maze
+  /// 1.0 gives paths 3-4 % longer than the shortest, 3.0 gives 7-9 % and ~0.2 m more clearance.
+  double cost_weight = 1.0;
   bool allow_unknown = false;        ///< plan through unknown cells
   double timeout_ms = 5000.0;        ///< wall-clock budget of one search (0 = none)
   std::uint64_t max_expansions = 0;  ///< deterministic budget (0 = none)

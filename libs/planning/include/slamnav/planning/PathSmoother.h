@@ -13,7 +13,7 @@
 namespace slamnav::planning {
 
 struct PathSmootherParams {
-  double cost_weight = 3.0;          ///< use the planner's value
+  double cost_weight = 1.0;          ///< use the planner's value
   double max_shortcut_m = 10.0;      ///< longest run one segment may replace
   double output_spacing_m = 0.05;    ///< resampling step of the result (0 = vertices only)
   bool allow_unknown = false;
