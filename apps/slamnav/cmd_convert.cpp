@@ -23,7 +23,9 @@ std::vector<std::string> splitLabels(const std::string& csv) {
 }
 
 bool isRawlogName(const std::string& p) {
-  auto ends = [&](const std::string& s) { return p.size() >= s.size() && p.compare(p.size() - s.size(), s.size(), s) == 0; };
+  auto ends = [&](const std::string& s) {
+    return p.size() >= s.size() && p.compare(p.size() - s.size(), s.size(), s) == 0;
+  };
   return ends(".rawlog") || ends(".rawlog.gz");
 }
 

@@ -63,7 +63,8 @@ Eigen::Matrix3Xf cloudPointsInSensorFrame(const Measurement& m) {
     if (v->point_cloud.size() == 0 && !v->scan_packets.empty()) v->generatePointCloud();
     return finiteColumns(v->point_cloud.x, v->point_cloud.y, v->point_cloud.z);
   }
-  if (auto* p = dynamic_cast<CObservationPointCloud*>(o)) return p->pointcloud ? fromPointsMap(*p->pointcloud) : Eigen::Matrix3Xf();
+  if (auto* p = dynamic_cast<CObservationPointCloud*>(o))
+    return p->pointcloud ? fromPointsMap(*p->pointcloud) : Eigen::Matrix3Xf();
   if (auto* d = dynamic_cast<CObservation3DRangeScan*>(o)) return fromDepth(*d);
   return {};
 }

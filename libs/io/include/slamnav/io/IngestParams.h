@@ -66,7 +66,8 @@ struct CarmenParams {
             config::nonNegative());
     v.field("min_range_m", min_range_m, "readings at or below are invalid", config::nonNegative());
     v.field("malformed_lines", malformed_lines,
-            "a FLASER/RLASER/ROBOTLASER1/RAWLASERn/ODOM/IMU/PARAM line that does not parse: fail (InputError naming file and line) | skip "
+            "a FLASER/RLASER/ROBOTLASER1/RAWLASERn/ODOM/IMU/PARAM line that does not parse: fail "
+            "(InputError naming file and line) | skip "
             "(counted and reported)",
             config::Choices{{"fail", "skip"}});
   }
