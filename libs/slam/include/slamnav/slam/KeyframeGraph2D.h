@@ -16,15 +16,15 @@ namespace slamnav::slam {
 
 /// Section [graph].
 struct GraphParams {
-  double odom_sigma_xy_m = 0.02;          ///< per keyframe edge, plus ...
+  double odom_sigma_xy_m = 0.05;          ///< per keyframe edge, plus ...
   double odom_sigma_xy_per_m = 0.02;      ///< ... this much per metre travelled
-  double odom_sigma_yaw_deg = 0.5;
+  double odom_sigma_yaw_deg = 1.0;
   double odom_sigma_yaw_per_m_deg = 0.5;
   std::string odom_kernel = "none";
   double odom_kernel_width = 3.0;
-  std::string loop_kernel = "dcs";        ///< robust kernel of loop-closure edges
-  double loop_kernel_width = 5.0;
-  double loop_information_scale = 0.1;    ///< matcher information is optimistic (correlated beams)
+  std::string loop_kernel = "huber";        ///< robust kernel of loop-closure edges
+  double loop_kernel_width = 1.0;
+  double loop_information_scale = 0.003;  ///< matcher information is optimistic (correlated beams)
   std::uint32_t optimize_every_loops = 1; ///< solve after this many new loop edges
 
   template <class V>
