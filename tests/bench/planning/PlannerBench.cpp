@@ -82,7 +82,7 @@ std::string fmt(const char* f, double v) {
 
 std::string runPlannerBench(const std::vector<NamedMap>& maps, double robot_radius_m) {
   std::ostringstream md;
-  md << "| map | query | A* CPU ms | smooth ms | PlannerSimple2D CPU ms | speed-up | A* expansions | length ours / optimal |"
+  md << "| map | query | A* CPU ms | smooth ms | PlannerSimple2D CPU ms | speed-up (PlannerSimple2D / ours) | A* expansions | length ours / optimal |"
         " length PlannerSimple2D / optimal | optimal m |\n|---|---|---|---|---|---|---|---|---|---|\n";
   const planning::Footprint fp = planning::Footprint::circle(robot_radius_m);
   for (const NamedMap& m : maps) {
@@ -95,18 +95,19 @@ std::string runPlannerBench(const std::vector<NamedMap>& maps, double robot_radi
     peer.robotRadius = static_cast<float>(robot_radius_m);
     peer.minStepInReturnedPath = static_cast<float>(m.grid.geometry.resolution_m);
     double sum_ours = 0, sum_mrpt = 0;
+    int both = 0;  // queries both planners solved: the aggregate compares like with like
     for (std::size_t q = 0; q < m.queries.size(); ++q) {
       const Row r = runQuery(cm, mrpt_map, peer, m.queries[q].first, m.queries[q].second);
       std::fprintf(stderr, "[bench] %s q%zu: ours %.1f ms, mrpt %.1f ms\n", m.name.c_str(), q, r.ours_ms, r.mrpt_ms);
-      sum_ours += r.ours_ms + r.smooth_ms, sum_mrpt += r.mrpt_ms;
+      if (r.mrpt_found) sum_ours += r.ours_ms + r.smooth_ms, sum_mrpt += r.mrpt_ms, ++both;
       md << "| " << m.name << " | " << q << " | " << fmt("%.1f", r.ours_ms) << " | " << fmt("%.1f", r.smooth_ms)
          << " | " << fmt("%.1f", r.mrpt_ms) << (r.mrpt_found ? "" : " (not found)") << " | "
          << fmt("%.1f×", r.mrpt_ms / (r.ours_ms + r.smooth_ms)) << " | " << r.expansions << " | "
          << fmt("%.3f", r.ours_len / r.ref_len) << " | " << fmt("%.3f", r.mrpt_len / r.ref_len) << " | "
          << fmt("%.1f", r.ref_len) << " |\n";
     }
-    md << "| " << m.name << " | **all** | costmap build " << fmt("%.0f", build_ms) << " ms (once per map) | | "
-       << fmt("%.0f", sum_mrpt) << " | **" << fmt("%.1f×", sum_mrpt / sum_ours) << "** (with build: "
+    md << "| " << m.name << " | **sum over the " << both << " queries both solved** | " << fmt("%.0f", sum_ours)
+       << " (+ costmap build " << fmt("%.0f", build_ms) << " once per map) | | " << fmt("%.0f", sum_mrpt) << " | **" << fmt("%.1f×", sum_mrpt / sum_ours) << "** (with build: "
        << fmt("%.1f×", sum_mrpt / (sum_ours + build_ms)) << ") | | | | |\n";
   }
   return md.str();

@@ -2,7 +2,8 @@
 // 2000 x 2000 office maze drawn by us and MRPT's Malaga campus grid map, and
 // the DWA control cycle. Writes the "planning" section of docs/benchmarks.md.
 //
-//   build-planning/bin/bench_planning [--no-write]
+//   bench_planning [--no-write]          run, print, update docs/benchmarks.md
+//   bench_planning --export-maps DIR     write the generated maps as ROS PNG+YAML
 #include <cstdio>
 #include <cstring>
 #include <mrpt/io/CFileGZInputStream.h>
@@ -11,6 +12,7 @@
 #include <sstream>
 
 #include "DwaBench.h"
+#include "MapExport.h"
 #include "OfficeMap.h"
 #include "PlannerBench.h"
 #include "slamnav/common/MarkedSection.h"
@@ -68,6 +70,13 @@ bench::NamedMap malagaMap() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 2 && std::strcmp(argv[1], "--export-maps") == 0) {
+    bench::writeRosMap(bench::makeOfficeMap({}), std::string(argv[2]) + "/office_maze_2000");
+    bench::OfficeMapSpec small;
+    small.cells = 400;
+    bench::writeRosMap(bench::makeOfficeMap(small), std::string(argv[2]) + "/office_maze_400");
+    return 0;
+  }
   const bool write = !(argc > 1 && std::strcmp(argv[1], "--no-write") == 0);
   std::ostringstream md;
   md << "### Global planner: A* (slamnav) vs `mrpt::nav::PlannerSimple2D` — one run, same maps, same machine\n\n"
@@ -75,7 +84,11 @@ int main(int argc, char** argv) {
         "Circular robot r = 0.3 m for both (PlannerSimple2D `robotRadius` = 0.3, `minStepInReturnedPath` = one cell).\n"
         "Ours: cost-aware A* (default cost_weight 1, inflation 1 m, scaling 3/m) + smoothing; PlannerSimple2D's time includes its own\n"
         "obstacle growing, so our one-off costmap build is listed separately and in the \"with build\" ratio.\n"
-        "\"optimal\" = geometric shortest 8-connected path (A* cost_weight 0) after any-angle shortcutting.\n\n";
+        "\"optimal\" = geometric shortest 8-connected path (A* cost_weight 0) after any-angle shortcutting.\n"
+        "Times are thread CPU time (the 2-core machine is shared while benchmarks run; wall time is noisier).\n"
+        "The office maze is generated deterministically (`tests/bench/planning/OfficeMap.cpp`, also exported to\n"
+        "`maps/office_maze_2000.png`); Malaga is `2006-MalagaCampus.gridmap.gz` from mrpt-common, queries drawn\n"
+        "from a fixed pseudo-random sequence among far-apart reachable pairs.\n\n";
   md << bench::runPlannerBench({officeMap(), malagaMap()}, kRobotRadius) << "\n";
   md << bench::runDwaBench() << "\n";
   std::printf("%s", md.str().c_str());

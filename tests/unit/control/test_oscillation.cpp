@@ -37,3 +37,17 @@ TEST(Oscillation, HysteresisHoldsUntilTheRobotMoves) {
   EXPECT_TRUE(d.update(20.2, {0.2, 0}, Pose2(1.2, 1, 0)));
   EXPECT_FALSE(d.update(20.3, {0.2, 0}, Pose2(1.31, 1, 0)));  // 0.31 m travelled
 }
+
+#include "slamnav/control/ProgressChecker.h"
+
+TEST(ProgressChecker, StuckAfterTheAllowanceUnlessTheRobotMoves) {
+  ProgressChecker pc;  // 0.5 m within 10 s
+  EXPECT_TRUE(pc.update(Pose2(0, 0, 0), 0.0));
+  EXPECT_TRUE(pc.update(Pose2(0.3, 0, 0), 9.0));
+  EXPECT_FALSE(pc.update(Pose2(0.4, 0, 0), 10.5));
+  EXPECT_TRUE(pc.update(Pose2(0.6, 0, 0), 11.0));  // moved 0.6 m from the baseline: progress, new baseline
+  EXPECT_TRUE(pc.update(Pose2(0.6, 0, 3.0), 20.0));
+  EXPECT_FALSE(pc.update(Pose2(0.6, 0, 0), 21.5));  // turning in place is no progress
+  pc.reset();
+  EXPECT_TRUE(pc.update(Pose2(0.6, 0, 0), 22.0));
+}
