@@ -13,7 +13,7 @@
 #include "slamnav/config/Loader.h"
 #include "slamnav/io/MeasurementStream.h"
 #include "slamnav/odometry/ScanConversion.h"
-#include "slamnav/slam/PipelineParams.h"
+#include "slamnav/slam/MapConfig.h"
 #include "slamnav/slam/Slam2D.h"
 #include "slamnav/slam/Slam2DOutputs.h"
 #include "slamnav/slam/WheelOdometryTracker.h"
@@ -88,18 +88,15 @@ int runMap(const Args& raw) {
   const std::string input = args.required("input"), out = args.required("out");
   const auto cfg_path = args.option("config");
   config::Loader loader(cfg_path ? config::IniFile::load(*cfg_path) : config::IniFile());
-  const auto pipeline = loader.load<slam::PipelineParams>("pipeline");
-  const io::IngestParams ingest = io::loadIngestParams(loader);
-  const slam::Slam2DConfig slam_cfg = slam::loadSlam2DConfig(loader);
-  loader.finish();
+  const slam::MapConfig cfg = slam::loadMapConfig(loader);
   common::ensureDirectory(out);
   loader.effective().save(out + "/effective.ini");
 
   const auto t0 = std::chrono::steady_clock::now();
   common::installStopHandler();
-  io::MeasurementStream stream(input, ingest);
-  slam::Slam2D slam(slam_cfg);
-  const RunState st = feed(stream, slam, pipeline.scan_label);
+  io::MeasurementStream stream(input, cfg.ingest);
+  slam::Slam2D slam(cfg.slam2d);
+  const RunState st = feed(stream, slam, cfg.pipeline.scan_label);
   slam.finish();
   const auto files = slam::writeSlam2DOutputs(out, slam, st.keyframe_scans);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
