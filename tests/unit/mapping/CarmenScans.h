@@ -1,6 +1,8 @@
-// Test helper: a tiny CARMEN FLASER reader (180 beams over 180 deg,
-// right-to-left, ranges >= 49 m = no echo) that puts every scan at its
-// ground-truth pose from the matching .gt.tum.
+// Test helper: a tiny CARMEN FLASER reader that puts every scan at its
+// ground-truth pose from the matching .gt.tum. CARMEN's ray i points at
+// -90 + i deg (right to left): MRPT's symmetric scan of 179 deg turned by
+// -0.5 deg (the convention libs/io measured on the published ground truth, and
+// the one that puts most ACES endpoints on walls here too). Ranges >= 49 m = no echo.
 #pragma once
 
 #include <zlib.h>
@@ -29,7 +31,8 @@ inline std::vector<slamnav::mapping::PosedScan> carmenScansAtGroundTruth(const s
     int n = 0;
     if (!(ss >> tag) || tag != "FLASER" || !(ss >> n)) continue;
     auto scan = mrpt::obs::CObservation2DRangeScan::Create();
-    scan->aperture = float(M_PI);
+    scan->aperture = float(179.0 * M_PI / 180.0);
+    scan->sensorPose = mrpt::poses::CPose3D(0, 0, 0, -0.5 * M_PI / 180.0, 0, 0);
     scan->rightToLeft = true;
     scan->maxRange = 50.0f;
     scan->sensorLabel = "FLASER";

@@ -41,7 +41,9 @@ class AcesMap : public ::testing::Test {
   // Map-frame point at `fraction` of beam i of scan s.
   static Eigen::Vector2d alongBeam(const mapping::PosedScan& s, std::size_t i, double fraction) {
     const double r = fraction * s.scan->getScanRange(i), a = s.scan->getScanAngle(i);
-    return s.T_map_base * Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
+    const auto& S = s.scan->sensorPose;
+    const common::Pose2 T_map_sensor = s.T_map_base * common::Pose2(S.x(), S.y(), S.yaw());
+    return T_map_sensor * Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
   }
 };
 std::vector<mapping::PosedScan> AcesMap::scans_;
@@ -73,8 +75,8 @@ TEST_F(AcesMap, BeamsEndInOccupiedCellsAndCrossFreeSpace) {
               "%.1f %% free at mid-range\n", beams, 100 * occ, 100 * near, 100 * fre);
   // MRPT's fixed-point ray tracing puts an endpoint in its cell or a neighbour,
   // and the ground truth itself is good to a few cm (datasets/README.md).
-  EXPECT_GT(occ, 0.75);
-  EXPECT_GT(near, 0.95);
+  EXPECT_GT(occ, 0.78);
+  EXPECT_GT(near, 0.96);
   EXPECT_GT(fre, 0.98);
   const auto st = mapping::gridMapStats(g);
   EXPECT_GT(st.free, 5 * st.occupied);  // corridors: far more free than wall cells
@@ -113,8 +115,7 @@ TEST_F(AcesMap, RosMapHasFlippedRowsAndTheRightOrigin) {
   for (const auto& s : scans_) {
     for (std::size_t i = 0; i < s.scan->getScanSize(); i += 7) {
       if (!s.scan->getScanRangeValidity(i)) continue;
-      const double range = s.scan->getScanRange(i), a = s.scan->getScanAngle(i);
-      const Eigen::Vector2d p = s.T_map_base * Eigen::Vector2d(range * std::cos(a), range * std::sin(a));
+      const Eigen::Vector2d p = alongBeam(s, i, 1.0);
       const int cx = g.x2idx(p.x()), cy = g.y2idx(p.y());
       const uchar px = img.at<uchar>(img.rows - 1 - cy, cx);
       const auto cls = mapping::classifyCell(g.getCell(cx, cy));
