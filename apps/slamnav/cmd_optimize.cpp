@@ -1,0 +1,78 @@
+// slamnav optimize: read a pose graph (g2o / TORO, plain or .gz), pick the
+// initial guess, optimise, write the optimised g2o and effective.ini beside it.
+#include <cstdio>
+#include <iostream>
+
+#include "Command.h"
+#include "slamnav/backend/GraphFileIo.h"
+#include "slamnav/backend/PoseGraphSolver.h"
+#include "slamnav/backend/RobustParams.h"
+#include "slamnav/common/AtomicFile.h"
+#include "slamnav/config/Loader.h"
+
+namespace {
+using namespace slamnav;
+
+std::string directoryOf(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : path.substr(0, slash);
+}
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+  return out + "\"";
+}
+
+void printReport(const backend::GraphFile& file, const backend::SolveReport& rep, bool json) {
+  const auto& r = rep.result;
+  const std::size_t nv = file.graph.variables().size(), ne = file.graph.factors().size();
+  if (!json) {
+    std::printf("vertices %zu  edges %zu  (chained %zu)\n", nv, ne, file.chained);
+    std::printf("chi2 file %.6g  after %s init %.6g  final %.6f\n", rep.file_chi2, rep.initialization.c_str(),
+                r.initial_chi2, r.final_chi2);
+    std::printf("iterations %d  termination %s  seconds %.3f  (init %.3f, solver %s)\n", r.iterations,
+                backend::terminationName(r.termination), r.seconds, rep.init_seconds, r.linear_solver.c_str());
+    return;
+  }
+  std::printf(
+      "{\"vertices\": %zu, \"edges\": %zu, \"chained\": %zu, \"file_chi2\": %.17g, \"initialization\": %s, "
+      "\"initial_chi2\": %.17g, \"final_chi2\": %.17g, \"iterations\": %d, \"termination\": %s, "
+      "\"converged\": %s, \"seconds\": %.6f, \"linear_solver\": %s, \"warnings\": %zu}\n",
+      nv, ne, file.chained, rep.file_chi2, quoted(rep.initialization).c_str(), r.initial_chi2, r.final_chi2,
+      r.iterations, quoted(backend::terminationName(r.termination)).c_str(),
+      backend::converged(r.termination) ? "true" : "false", r.seconds, quoted(r.linear_solver).c_str(),
+      file.warnings.size() + r.warnings.size());
+}
+
+int runOptimize(const app::Args& raw) {
+  const auto args = raw.parse({"input", "output", "config"}, {"json"});
+  const std::string input = args.required("input");
+  const std::string output = args.required("output");
+  config::Loader loader;
+  if (const auto path = args.option("config")) loader = config::Loader(config::IniFile::load(*path));
+  const auto read_params = loader.load<backend::GraphReadParams>("input");
+  const auto init = loader.load<backend::InitParams>("initialization");
+  const auto robust = loader.load<backend::RobustParams>("robust");
+  const auto optimizer = loader.load<backend::OptimizerParams>("optimizer");
+  loader.finish();
+
+  backend::GraphFile file = backend::loadGraphFile(input, read_params);
+  backend::applyRobustKernels(file.graph, robust);
+  const backend::SolveReport report = backend::solvePoseGraph(file.graph, init, optimizer);
+  for (const auto& w : file.warnings) std::cerr << "warning: " << w << "\n";
+  for (const auto& w : report.result.warnings) std::cerr << "warning: " << w << "\n";
+
+  backend::PoseGraph optimized = file.graph;
+  optimized.setValues(report.result.values);
+  common::ensureDirectory(directoryOf(output));
+  backend::saveG2oFile(output, optimized);
+  loader.effective().save(directoryOf(output) + "/effective.ini");
+  printReport(file, report, args.flag("json"));
+  return report.result.termination == backend::Termination::LinearSolverFailed ? 1 : 0;
+}
+
+}  // namespace
+
+SLAMNAV_COMMAND("optimize", "optimise a pose graph (g2o / TORO) with LM or GN",
+                "optimize --input IN.g2o[.gz] --output OUT.g2o [--config ini/optimize.ini] [--json]", runOptimize);

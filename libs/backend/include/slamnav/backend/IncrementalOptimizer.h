@@ -1,0 +1,98 @@
+// Online pose-graph optimisation for SLAM front ends, after iSAM2's ideas
+// (Kaess et al., IJRR 2012; seed 000 §2.4) on a sparse Cholesky back end:
+//  - each factor keeps its linearisation at its variables' linearisation
+//    points; an update re-linearises only factors of variables whose delta
+//    exceeds relinearize_threshold (plus new factors), and all of them every
+//    full_relinearize_every updates;
+//  - a new pose hanging off the graph by a single relative factor (plain
+//    odometry) is placed exactly by composition, without a solve (O(1));
+//  - otherwise one Gauss–Newton step of the linearised system (H Δ = −g) per
+//    iteration, at most max_iterations_per_update;
+//  - the result says which poses moved more than move_threshold.
+//
+//   IncrementalOptimizer opt;
+//   opt.addVariable(Variable::makeSe2(Key(0), 0, 0, 0, /*fixed=*/true));
+//   opt.addVariable(guess); opt.addFactor(std::make_shared<RelativePoseFactor2>(...));
+//   UpdateResult r = opt.update();   // r.moved, r.chi2
+//   opt.variable(Key(1)); opt.marginalCovariance({Key(1)});
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "slamnav/backend/Marginals.h"
+#include "slamnav/backend/Optimizer.h"
+#include "slamnav/backend/PoseGraph.h"
+#include "slamnav/config/Field.h"
+
+namespace slamnav::backend {
+
+struct IncrementalParams {
+  double relinearize_threshold = 0.01;   ///< max |Δ| component (m or rad) before re-linearising a variable
+  int full_relinearize_every = 50;       ///< solve-updates between full re-linearisations (0: never)
+  int max_iterations_per_update = 2;     ///< Gauss–Newton steps per update
+  double move_threshold = 1e-4;          ///< a pose "moved" when it changed by more (m or rad)
+  std::string linear_solver = "auto";
+
+  template <class V>
+  void visit(V& v) {
+    v.field("relinearize_threshold", relinearize_threshold, "re-linearise a variable when |delta| exceeds (m/rad)",
+            config::positive());
+    v.field("full_relinearize_every", full_relinearize_every, "updates between full re-linearisations, 0 = never",
+            config::nonNegative());
+    v.field("max_iterations_per_update", max_iterations_per_update, "Gauss-Newton steps per update",
+            config::atLeast(1));
+    v.field("move_threshold", move_threshold, "report a pose as moved above this change (m/rad)",
+            config::positive());
+    v.field("linear_solver", linear_solver, "auto, eigen_ldlt or cholmod", config::Choices{linearSolverNames()});
+  }
+  void validate() const {}
+};
+
+struct UpdateResult {
+  std::vector<Key> moved;       ///< variables whose estimate changed by more than move_threshold
+  bool solved = false;          ///< false: only odometry leaves were placed, no linear solve
+  int iterations = 0;
+  std::size_t relinearized = 0; ///< factors re-linearised in this update
+  double chi2 = 0;              ///< Σ rᵀΩr at the new estimate (only computed when solved)
+  double seconds = 0;
+  bool failed = false;          ///< the linear system was singular; estimates unchanged
+};
+
+class IncrementalOptimizer {
+ public:
+  explicit IncrementalOptimizer(IncrementalParams params = {});
+  ~IncrementalOptimizer();
+
+  /// GraphError on a duplicate key.
+  void addVariable(const Variable& v);
+  /// GraphError on an unknown key, wrong kind or bad information; nothing is added then.
+  void addFactor(std::shared_ptr<const Factor> f, std::shared_ptr<const RobustKernel> kernel = nullptr);
+  UpdateResult update();
+
+  const Variable& variable(Key k) const { return graph_.variable(k); }
+  const PoseGraph& graph() const { return graph_; }  ///< values = current estimates
+  double chi2() const { return graph_.chi2(); }
+  /// Joint covariance of `keys` at the current linearisation; nullopt if singular.
+  std::optional<MarginalCovariance> marginalCovariance(const std::vector<Key>& keys);
+
+ private:
+  struct System;
+  bool placeLeaves();
+  std::size_t relinearize(bool all);
+  void linearizeFactor(std::size_t f);
+  bool solveStep(UpdateResult& result);
+
+  IncrementalParams params_;
+  PoseGraph graph_;                   ///< structure + current estimates (lin ⊞ Δ)
+  std::vector<Variable> lin_;         ///< linearisation points
+  std::vector<Eigen::VectorXd> delta_;
+  std::vector<Linearization> cache_;  ///< per factor, at lin_
+  std::vector<double> weight_;        ///< per factor IRLS weight, at lin_
+  std::size_t first_new_var_ = 0, first_new_factor_ = 0;
+  int solves_ = 0;
+  std::unique_ptr<System> system_;    ///< Hessian + factorisation, rebuilt on structural change
+};
+
+}  // namespace slamnav::backend

@@ -1,0 +1,209 @@
+// Spanning-tree chaining and chordal (rotation-first) initialisation.
+#include "slamnav/backend/Initialization.h"
+
+#include <Eigen/SVD>
+#include <Eigen/SparseCholesky>
+#include <deque>
+#include <optional>
+
+#include "slamnav/backend/Gauge.h"
+#include "slamnav/backend/RelativePoseFactor.h"
+
+namespace slamnav::backend {
+namespace {
+
+/// A relative-pose factor seen as (rotation R_ab, translation t_ab, weights).
+struct Relative {
+  int a = -1, b = -1;
+  Eigen::MatrixXd R;
+  Eigen::VectorXd t;
+  double w_rot = 1, w_trans = 1;
+};
+
+std::optional<Relative> asRelative(const Factor& fac) {
+  Relative r;
+  {
+    if (const auto* e2 = dynamic_cast<const RelativePoseFactor2*>(&fac)) {
+      r.R = rot2(e2->measurement().z());
+      r.t = e2->measurement().head<2>();
+      r.w_rot = fac.information()(2, 2);
+      r.w_trans = fac.information().topLeftCorner(2, 2).trace() / 2;
+    } else if (const auto* e3 = dynamic_cast<const RelativePoseFactor3*>(&fac)) {
+      r.R = e3->rotation().toRotationMatrix();
+      r.t = e3->translation();
+      r.w_rot = fac.information().bottomRightCorner(3, 3).trace() / 3;
+      r.w_trans = fac.information().topLeftCorner(3, 3).trace() / 3;
+    } else {
+      return std::nullopt;
+    }
+  }
+  return r;
+}
+
+std::vector<Relative> relatives(const PoseGraph& g) {
+  std::vector<Relative> out;
+  for (std::size_t f = 0; f < g.factors().size(); ++f) {
+    std::optional<Relative> r = asRelative(*g.factors()[f].factor);
+    if (!r) continue;
+    r->a = g.factorVariables(f)[0];
+    r->b = g.factorVariables(f)[1];
+    out.push_back(std::move(*r));
+  }
+  return out;
+}
+
+/// Roots: `trusted` if given, else the gauge's held variables; plus the first
+/// variable of every component that still has none.
+std::vector<bool> roots(const PoseGraph& g, const std::vector<bool>& trusted) {
+  const Gauge gauge = chooseGauge(g);
+  std::vector<bool> r = trusted.empty() ? gauge.held : trusted;
+  std::vector<bool> has(gauge.components, false);
+  for (std::size_t v = 0; v < r.size(); ++v) has[gauge.component[v]] = has[gauge.component[v]] || r[v];
+  for (std::size_t v = 0; v < r.size(); ++v)
+    if (!has[gauge.component[v]]) has[gauge.component[v]] = r[v] = true;
+  return r;
+}
+
+void compose(const Variable& from, const Relative& e, bool forward, Variable& to) {
+  if (from.kind == VariableKind::Se2) {
+    const double th_ab = std::atan2(e.R(1, 0), e.R(0, 0));
+    const double th = forward ? from.se2.z() + th_ab : from.se2.z() - th_ab;
+    const Eigen::Vector2d xy = forward ? Eigen::Vector2d(from.se2.head<2>() + rot2(from.se2.z()) * e.t)
+                                       : Eigen::Vector2d(from.se2.head<2>() - rot2(th) * e.t);
+    to = Variable::makeSe2(to.key, xy.x(), xy.y(), th, to.fixed);
+    return;
+  }
+  const Eigen::Quaterniond q_ab(Eigen::Matrix3d(e.R));
+  const Eigen::Quaterniond q = forward ? from.q * q_ab : from.q * q_ab.conjugate();
+  const Eigen::Vector3d t = forward ? Eigen::Vector3d(from.t + from.q * Eigen::Vector3d(e.t))
+                                    : Eigen::Vector3d(from.t - q * Eigen::Vector3d(e.t));
+  to = Variable::makeSe3(to.key, t, q, to.fixed);
+}
+
+Eigen::MatrixXd projectToRotation(const Eigen::MatrixXd& M) {
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::MatrixXd S = Eigen::MatrixXd::Identity(M.rows(), M.cols());
+  if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0) S(M.rows() - 1, M.cols() - 1) = -1;
+  return svd.matrixU() * S * svd.matrixV().transpose();
+}
+
+Eigen::MatrixXd solveSpd(std::vector<Eigen::Triplet<double>>& triplets, int n, const Eigen::MatrixXd& B) {
+  Eigen::SparseMatrix<double> M(n, n);
+  for (int i = 0; i < n; ++i) triplets.emplace_back(i, i, 1e-12);  // keeps isolated rows solvable
+  M.setFromTriplets(triplets.begin(), triplets.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(M);
+  return ldlt.solve(B);
+}
+
+}  // namespace
+
+std::optional<Variable> predictAcross(const Factor& f, const Variable& known, bool known_is_a,
+                                      const Variable& unknown) {
+  const std::optional<Relative> r = asRelative(f);
+  if (!r) return std::nullopt;
+  Variable out = unknown;
+  compose(known, *r, known_is_a, out);
+  return out;
+}
+
+std::vector<Variable> spanningTreeInit(const PoseGraph& graph, const std::vector<bool>& trusted) {
+  std::vector<Variable> values = graph.variables();
+  const std::vector<Relative> rel = relatives(graph);
+  std::vector<std::vector<std::pair<int, bool>>> adj(values.size());  // (relative index, forward)
+  for (std::size_t i = 0; i < rel.size(); ++i) {
+    adj[rel[i].a].push_back({static_cast<int>(i), true});
+    adj[rel[i].b].push_back({static_cast<int>(i), false});
+  }
+  std::vector<bool> done = roots(graph, trusted);
+  std::deque<int> queue;
+  for (std::size_t v = 0; v < done.size(); ++v)
+    if (done[v]) queue.push_back(static_cast<int>(v));
+  while (!queue.empty()) {
+    const int v = queue.front();
+    queue.pop_front();
+    for (const auto& [i, forward] : adj[v]) {
+      const int next = forward ? rel[i].b : rel[i].a;
+      if (done[next]) continue;
+      compose(values[v], rel[i], forward, values[next]);
+      done[next] = true;
+      queue.push_back(next);
+    }
+  }
+  return values;
+}
+
+std::vector<Variable> chordalInit(const PoseGraph& graph) {
+  std::vector<Variable> values = graph.variables();
+  const std::vector<Relative> rel = relatives(graph);
+  if (rel.empty()) return values;
+  const int D = values[rel[0].a].kind == VariableKind::Se2 ? 2 : 3;
+  const std::vector<bool> anchor = roots(graph, {});
+  std::vector<bool> in_rel(values.size(), false);
+  for (const auto& e : rel) in_rel[e.a] = in_rel[e.b] = true;
+  std::vector<int> idx(values.size(), -1);
+  int nf = 0;
+  for (std::size_t v = 0; v < values.size(); ++v)
+    if (in_rel[v] && !anchor[v]) idx[v] = nf++;
+  auto rotOf = [&](int v) -> Eigen::MatrixXd { return values[v].rotation3().topLeftCorner(D, D); };
+  // 1. Rotations: rows of R (columns of Y = Rᵀ) satisfy y_b = R_abᵀ y_a.
+  std::vector<Eigen::Triplet<double>> T;
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(nf * D, D);
+  auto addBlock = [&](int r, int c, const Eigen::MatrixXd& M) {
+    for (int i = 0; i < D; ++i)
+      for (int j = 0; j < D; ++j) T.emplace_back(r * D + i, c * D + j, M(i, j));
+  };
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(D, D);
+  for (const auto& e : rel) {
+    const int a = idx[e.a], b = idx[e.b];
+    const double w = e.w_rot;
+    if (a >= 0) addBlock(a, a, w * I);
+    if (b >= 0) addBlock(b, b, w * I);
+    if (a >= 0 && b >= 0) {
+      addBlock(a, b, -w * e.R);
+      addBlock(b, a, -w * e.R.transpose());
+    } else if (a >= 0) {
+      B.middleRows(a * D, D) += w * e.R * rotOf(e.b).transpose();
+    } else if (b >= 0) {
+      B.middleRows(b * D, D) += w * e.R.transpose() * rotOf(e.a).transpose();
+    }
+  }
+  const Eigen::MatrixXd Y = solveSpd(T, nf * D, B);
+  std::vector<Eigen::MatrixXd> R(values.size());
+  for (std::size_t v = 0; v < values.size(); ++v)
+    if (in_rel[v])
+      R[v] = idx[v] >= 0 ? projectToRotation(Y.middleRows(idx[v] * D, D).transpose()) : rotOf(static_cast<int>(v));
+  // 2. Translations with rotations fixed: t_b − t_a = R_a t_ab.
+  T.clear();
+  Eigen::MatrixXd Bt = Eigen::MatrixXd::Zero(nf, D);
+  auto pos = [&](int v) -> Eigen::VectorXd {
+    return values[v].kind == VariableKind::Se2 ? Eigen::VectorXd(values[v].se2.head<2>()) : Eigen::VectorXd(values[v].t);
+  };
+  for (const auto& e : rel) {
+    const int a = idx[e.a], b = idx[e.b];
+    const double w = e.w_trans;
+    const Eigen::VectorXd d = R[e.a] * e.t;
+    if (a >= 0) T.emplace_back(a, a, w);
+    if (b >= 0) T.emplace_back(b, b, w);
+    if (a >= 0 && b >= 0) {
+      T.emplace_back(a, b, -w);
+      T.emplace_back(b, a, -w);
+      Bt.row(b) += w * d.transpose();
+      Bt.row(a) -= w * d.transpose();
+    } else if (a >= 0) {
+      Bt.row(a) += w * (pos(e.b) - d).transpose();
+    } else if (b >= 0) {
+      Bt.row(b) += w * (pos(e.a) + d).transpose();
+    }
+  }
+  const Eigen::MatrixXd X = solveSpd(T, nf, Bt);
+  for (std::size_t v = 0; v < values.size(); ++v) {
+    if (idx[v] < 0) continue;
+    Variable& var = values[v];
+    const Eigen::VectorXd t = X.row(idx[v]).transpose();
+    if (D == 2) var = Variable::makeSe2(var.key, t.x(), t.y(), std::atan2(R[v](1, 0), R[v](0, 0)), var.fixed);
+    else var = Variable::makeSe3(var.key, t, Eigen::Quaterniond(Eigen::Matrix3d(R[v])), var.fixed);
+  }
+  return values;
+}
+
+}  // namespace slamnav::backend

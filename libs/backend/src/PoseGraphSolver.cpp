@@ -1,0 +1,30 @@
+// Initial guess selection followed by the batch optimisation.
+#include "slamnav/backend/PoseGraphSolver.h"
+
+#include <chrono>
+
+#include "slamnav/backend/Initialization.h"
+
+namespace slamnav::backend {
+
+SolveReport solvePoseGraph(const PoseGraph& graph, const InitParams& init, const OptimizerParams& params) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SolveReport report;
+  report.file_chi2 = graph.chi2();
+  PoseGraph start = graph;
+  report.initialization = init.initialization;
+  if (init.initialization == "spanning_tree") {
+    start.setValues(spanningTreeInit(graph));
+  } else if (init.initialization == "chordal" || init.initialization == "auto") {
+    const std::vector<Variable> chordal = chordalInit(graph);
+    const bool better = graph.chi2(chordal) < report.file_chi2;
+    if (init.initialization == "chordal" || better) start.setValues(chordal);
+    if (init.initialization == "auto") report.initialization = better ? "chordal" : "file";
+  }
+  report.init_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  report.result = optimize(start, params);
+  report.result.seconds += report.init_seconds;
+  return report;
+}
+
+}  // namespace slamnav::backend
