@@ -42,46 +42,50 @@ std::vector<Pose2> startPoses(const Pose2& guess, const LoopClosureParams& p) {
 }
 }  // namespace
 
-LoopDecision verifyLoop(const Points2& current, const odometry::MatchTarget& submap, const Pose2& T_map_cand,
-                        const Pose2& T_map_cur, double path_m, const odometry::ScanMatcher& matcher,
-                        const LoopClosureParams& p) {
+namespace {
+// Gates of one converged match: overlap, fitness, consistency with the drift
+// the path since the candidate can explain, and a well-constrained solution.
+LoopDecision judge(const odometry::MatchResult& m, const Pose2& guess, double path_m, const LoopClosureParams& p) {
   LoopDecision d;
-  const Pose2 guess = T_map_cand.inverse() * T_map_cur;
-  odometry::MatchResult best;
-  bool have = false;
-  for (const Pose2& start : startPoses(guess, p)) {
-    const odometry::MatchResult m = matcher.match(current, submap, start, p.max_correspondence_m);
-    if (!m.success()) continue;
-    const bool better = !have || m.overlap > best.overlap + 0.02 ||
-                        (std::abs(m.overlap - best.overlap) <= 0.02 && m.fitness_m < best.fitness_m);
-    if (better) best = m, have = true;
-  }
-  if (!have) {
-    d.reason = "no start converged";
-    return d;
-  }
-  const Pose2 corr = guess.inverse() * best.T_target_source;
-  d.T_cand_cur = best.T_target_source;
-  d.information = best.information;
-  d.fitness_m = best.fitness_m;
-  d.overlap = best.overlap;
+  const Pose2 corr = guess.inverse() * m.T_target_source;
+  d.T_cand_cur = m.T_target_source;
+  d.information = m.information;
+  d.fitness_m = m.fitness_m;
+  d.overlap = m.overlap;
   d.correction_m = std::hypot(corr.x, corr.y);
   d.correction_deg = std::abs(corr.yaw) * 180.0 / M_PI;
-  if (best.overlap < p.min_overlap)
+  if (m.overlap < p.min_overlap)
     d.reason = "overlap below min_overlap";
-  else if (best.fitness_m > p.max_fitness_m)
+  else if (m.fitness_m > p.max_fitness_m)
     d.reason = "fitness above max_fitness_m";
   else if (d.correction_m > p.max_correction_m + p.max_correction_per_m * path_m)
     d.reason = "translation inconsistent with the estimate";
   else if (d.correction_deg > p.max_correction_deg + p.max_correction_per_m_deg * path_m)
     d.reason = "rotation inconsistent with the estimate";
-  else if (best.degenerate_dims > 0)
+  else if (m.degenerate_dims > 0)
     d.reason = "degenerate match";
-  else {
-    d.accepted = true;
-    d.reason = "accepted";
-  }
+  else
+    d.accepted = true, d.reason = "accepted";
   return d;
+}
+}  // namespace
+
+LoopDecision verifyLoop(const Points2& current, const odometry::MatchTarget& submap, const Pose2& T_map_cand,
+                        const Pose2& T_map_cur, double path_m, const odometry::ScanMatcher& matcher,
+                        const LoopClosureParams& p) {
+  const Pose2 guess = T_map_cand.inverse() * T_map_cur;
+  // The estimate first; the other starts only when it fails (most loops pass at once).
+  LoopDecision best;
+  best.reason = "no start converged";
+  bool have = false;
+  for (const Pose2& start : startPoses(guess, p)) {
+    const odometry::MatchResult m = matcher.match(current, submap, start, p.max_correspondence_m);
+    if (!m.success()) continue;
+    LoopDecision d = judge(m, guess, path_m, p);
+    if (d.accepted) return d;
+    if (!have || d.overlap > best.overlap) best = d, have = true;
+  }
+  return best;
 }
 
 }  // namespace slamnav::slam

@@ -14,7 +14,9 @@ Slam2D::Slam2D(const Slam2DConfig& config)
       odometry_(config.odometry, config.matcher),
       keyframe_selector_(config.keyframes),
       loop_matcher_(odometry::makeScanMatcher(config.loop_matcher)),
-      graph_(config.graph) {}
+      graph_(config.graph),
+      submaps_(config.loop_closure.submap_half_width, config.loop_closure.submap_voxel_m,
+               config.odometry.normal_radius_m) {}
 
 ScanOutcome Slam2D::addScan(const odometry::PolarScan& scan, const std::optional<Pose2>& wheel) {
   ScanOutcome out;
@@ -70,12 +72,9 @@ std::size_t Slam2D::closeLoops(std::size_t k, double stamp_s) {
   std::size_t accepted = 0;
   for (const LoopCandidate& c : findLoopCandidates(summaries, k, config_.loop_candidates)) {
     ++stats_.loop_candidates;
-    const odometry::MatchTarget submap(buildSubmap(kf_points_, graph_.poses(), c.keyframe,
-                                                   config_.loop_closure.submap_half_width,
-                                                   config_.loop_closure.submap_voxel_m),
-                                       config_.odometry.normal_radius_m);
+    const auto submap = submaps_.get(kf_points_, graph_.poses(), c.keyframe);
     LoopRecord rec{k, c.keyframe, stamp_s, c.distance_m, c.gate_m, {}, -1};
-    rec.decision = verifyLoop(kf_points_[k], submap, graph_.pose(c.keyframe), graph_.pose(k),
+    rec.decision = verifyLoop(kf_points_[k], *submap, graph_.pose(c.keyframe), graph_.pose(k),
                               kf_path_m_[k] - kf_path_m_[c.keyframe], *loop_matcher_, config_.loop_closure);
     if (rec.decision.accepted) {
       graph_.addLoop(c.keyframe, k, rec.decision.T_cand_cur, rec.decision.information);

@@ -11,6 +11,7 @@
 #include "slamnav/odometry/LidarOdometry.h"
 #include "slamnav/slam/KeyframeGraph2D.h"
 #include "slamnav/slam/Slam2DConfig.h"
+#include "slamnav/slam/SubmapCache.h"
 #include "slamnav/slam/TrajectoryAssembler.h"
 
 namespace slamnav::slam {
@@ -65,6 +66,7 @@ class Slam2D {
   std::unique_ptr<odometry::ScanMatcher> loop_matcher_;
   KeyframeGraph2D graph_;
   TrajectoryAssembler assembler_;
+  SubmapCache submaps_;
   std::vector<odometry::Points2> kf_points_;
   std::vector<common::Pose2> kf_odom_;
   std::vector<double> kf_path_m_, kf_stamps_;

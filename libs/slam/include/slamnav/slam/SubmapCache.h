@@ -1,0 +1,39 @@
+// Loop verification matches many keyframes against the same few submaps; a
+// submap (points + k-d tree + normals) is rebuilt only when the relative poses
+// of its keyframes changed (an optimisation bent it) beyond a tolerance.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "slamnav/common/Pose2.h"
+#include "slamnav/odometry/MatchTarget.h"
+
+namespace slamnav::slam {
+
+class SubmapCache {
+ public:
+  SubmapCache(std::size_t half_width, double voxel_m, double normal_radius_m, std::size_t capacity = 64);
+
+  /// The submap around keyframe `center`, in its frame.
+  std::shared_ptr<const odometry::MatchTarget> get(const std::vector<odometry::Points2>& keyframe_points_base,
+                                                   const std::vector<common::Pose2>& T_map_kf, std::size_t center);
+  std::size_t builds() const { return builds_; }
+
+ private:
+  struct Entry {
+    std::vector<common::Pose2> T_center_kf;  ///< relative poses it was built with
+    std::shared_ptr<const odometry::MatchTarget> target;
+    std::size_t last_use = 0;
+  };
+  std::vector<common::Pose2> relativePoses(const std::vector<common::Pose2>& T_map_kf, std::size_t center,
+                                           std::size_t count) const;
+
+  std::size_t half_width_;
+  double voxel_m_, normal_radius_m_;
+  std::size_t capacity_, clock_ = 0, builds_ = 0;
+  std::map<std::size_t, Entry> entries_;
+};
+
+}  // namespace slamnav::slam
