@@ -28,9 +28,8 @@ std::size_t closestPathIndex(const std::vector<Eigen::Vector2d>& path, const Eig
   return best;
 }
 
-DwaController::DwaController(const DwaParams& dwa, const CriticParams& critics, const planning::Footprint& footprint,
-                             double scan_margin_m)
-    : dwa_(dwa), critics_(makeCritics(critics)), footprint_(footprint), scan_margin_m_(scan_margin_m) {}
+DwaController::DwaController(const DwaParams& dwa, const CriticParams& critics, const planning::Footprint& footprint)
+    : dwa_(dwa), critics_(makeCritics(critics)), footprint_(footprint) {}
 
 ControlResult DwaController::computeCommand(const ControlInput& in) {
   ControlResult r;
@@ -39,7 +38,7 @@ ControlResult DwaController::computeCommand(const ControlInput& in) {
   CriticContext ctx{in.T_map_base, in.current, in.path_map, in.costmap, dwa_,
                     closestPathIndex(in.path_map, in.T_map_base.translation())};
   for (auto& c : critics_) c->prepare(ctx);
-  const CollisionChecker checker(in.costmap, footprint_, in.T_map_base, in.scan_points_base, scan_margin_m_);
+  const CollisionChecker checker(in.costmap, footprint_, in.T_map_base, in.scan_points_base, dwa_.scan_margin_m);
 
   r.best_cost = std::numeric_limits<double>::infinity();
   for (const Velocity2& v : sampleWindow(dynamicWindow(in.current, dwa_), dwa_)) {

@@ -37,9 +37,13 @@ struct OpenEntry {
 // Search state on a grid padded by one impassable cell on every side, so the
 // inner loop needs no bounds checks: padded index = (cy + 1) * (width + 2) + cx + 1.
 struct AStarPlanner::Workspace {
-  std::vector<double> factor;  ///< step-cost factor per cell, < 0 impassable
-  std::vector<double> g;
-  std::vector<std::uint32_t> stamp;  ///< == open_stamp: g valid; == open_stamp + 1: closed
+  // One 16-byte record per cell: a neighbour costs one cache access, not three.
+  struct Node {
+    double g;
+    float factor;         ///< step-cost factor, < 0 impassable
+    std::uint32_t stamp;  ///< == open_stamp: g valid; == open_stamp + 1: closed
+  };
+  std::vector<Node> nodes;
   std::vector<std::uint8_t> parent_dir;
   detail::BucketQueue<OpenEntry> open_list;
   std::uint32_t open_stamp = 0;
@@ -47,13 +51,13 @@ struct AStarPlanner::Workspace {
 
   void prepare(const GridGeometry& geo) {
     const std::size_t n = static_cast<std::size_t>(geo.width + 2) * (geo.height + 2);
-    if (g.size() != n || stride != geo.width + 2) {
+    if (nodes.size() != n || stride != geo.width + 2) {
       stride = geo.width + 2;
-      factor.assign(n, -1.0), g.assign(n, 0.0), stamp.assign(n, 0), parent_dir.assign(n, 0);
+      nodes.assign(n, Node{0.0, -1.0f, 0}), parent_dir.assign(n, 0);
       open_stamp = 0;
     }
     if (open_stamp >= std::numeric_limits<std::uint32_t>::max() - 4) {
-      std::fill(stamp.begin(), stamp.end(), 0);
+      for (Node& nd : nodes) nd.stamp = 0;
       open_stamp = 0;
     }
     open_stamp += 2;
@@ -69,15 +73,15 @@ AStarPlanner& AStarPlanner::operator=(AStarPlanner&&) noexcept = default;
 namespace {
 // Fill the padded factor grid: the traversal LUT plus the escape zone, where
 // inscribed cells around an inscribed start cost like the dearest free cell.
+template <class Node>
 void fillFactors(const Costmap& map, const TraversalCost& tc, const Eigen::Vector2i& start, int escape_r2,
-                 std::vector<double>& factor, int stride) {
+                 std::vector<Node>& nodes, int stride) {
   const GridGeometry& geo = map.geometry;
-  std::array<double, 256> lut;
-  for (int c = 0; c < 256; ++c) lut[c] = tc.factor[c];
+  const auto& lut = tc.factor;
   for (int y = 0; y < geo.height; ++y) {
     const std::uint8_t* row = &map.cells[geo.index(0, y)];
-    double* out = &factor[(y + 1) * stride + 1];
-    for (int x = 0; x < geo.width; ++x) out[x] = lut[row[x]];
+    Node* out = &nodes[(y + 1) * stride + 1];
+    for (int x = 0; x < geo.width; ++x) out[x].factor = lut[row[x]];
   }
   if (escape_r2 < 0) return;
   const int r = static_cast<int>(std::sqrt(double(escape_r2))) + 1;
@@ -85,7 +89,7 @@ void fillFactors(const Costmap& map, const TraversalCost& tc, const Eigen::Vecto
     for (int x = std::max(0, start.x() - r); x <= std::min(geo.width - 1, start.x() + r); ++x) {
       const int dx = x - start.x(), dy = y - start.y();
       if (map.at(x, y) == cost::kInscribed && dx * dx + dy * dy <= escape_r2)
-        factor[(y + 1) * stride + x + 1] = lut[cost::kMaxNonObstacle];
+        nodes[(y + 1) * stride + x + 1].factor = lut[cost::kMaxNonObstacle];
     }
 }
 
@@ -120,7 +124,7 @@ PlanResult AStarPlanner::plan(const Costmap& map, const Eigen::Vector2d& start_m
 
   Workspace& ws = *ws_;
   ws.prepare(geo);
-  fillFactors(map, tc, start, start_cost == cost::kInscribed ? escape * escape : -1, ws.factor, ws.stride);
+  fillFactors(map, tc, start, start_cost == cost::kInscribed ? escape * escape : -1, ws.nodes, ws.stride);
   const SearchOutcome out = search(ws.padded(start.x(), start.y()), ws.padded(goal.x(), goal.y()), goal);
   if (out.status != PlanStatus::Success) return fail.status = out.status, fail.expansions = out.expansions, fail;
   PlanResult r = reconstruct(map, ws.parent_dir, ws.stride, start, goal);
@@ -131,6 +135,7 @@ PlanResult AStarPlanner::plan(const Costmap& map, const Eigen::Vector2d& start_m
 AStarPlanner::SearchOutcome AStarPlanner::search(std::uint32_t s, std::uint32_t goal_index,
                                                  const Eigen::Vector2i& goal) {
   Workspace& ws = *ws_;
+  using Node = Workspace::Node;
   const int stride = ws.stride;
   const std::uint32_t open = ws.open_stamp, closed = open + 1;
   const std::array<int, 8> offset = {1, -1, stride, -stride, stride + 1, stride - 1, -stride + 1, -stride - 1};
@@ -138,36 +143,38 @@ AStarPlanner::SearchOutcome AStarPlanner::search(std::uint32_t s, std::uint32_t 
     return octileDistance(goal.x() + 1 - int(i % stride), goal.y() + 1 - int(i / stride));
   };
   const auto t0 = std::chrono::steady_clock::now();
-  ws.g[s] = 0, ws.stamp[s] = open;
+  auto& nodes = ws.nodes;
+  nodes[s].g = 0, nodes[s].stamp = open;
   // Largest f increase of one step: the dearest diagonal plus the heuristic's change.
   ws.open_list.reset(0.05, kSqrt2 * (1.0 + p_.cost_weight) + kSqrt2);
   ws.open_list.push({h(s), 0.0f, s});
   std::uint64_t expansions = 0;
   while (!ws.open_list.empty()) {
     const std::uint32_t i = ws.open_list.pop().index;
-    if (ws.stamp[i] == closed) continue;  // stale: a consistent heuristic closes each node at its best g
-    ws.stamp[i] = closed;
-    if (i == goal_index) return {PlanStatus::Success, ws.g[i], expansions};
+    if (nodes[i].stamp == closed) continue;  // stale: a consistent heuristic closes each node at its best g
+    nodes[i].stamp = closed;
+    if (i == goal_index) return {PlanStatus::Success, nodes[i].g, expansions};
     if ((++expansions & 1023) == 0 || expansions == p_.max_expansions) {
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       if (expansions == p_.max_expansions || (p_.timeout_ms > 0 && ms > p_.timeout_ms))
         return {PlanStatus::TimedOut, 0.0, expansions};
     }
-    const double gi = ws.g[i];
-    std::array<double, 8> f;
-    for (int d = 0; d < 8; ++d) f[d] = ws.factor[i + offset[d]];
+    const double gi = nodes[i].g;
+    std::array<float, 8> f;
+    for (int d = 0; d < 8; ++d) f[d] = nodes[i + offset[d]].factor;
     // No corner cutting: a diagonal needs both adjacent axis cells passable.
-    f[4] = (f[0] < 0 || f[2] < 0) ? -1.0 : f[4];
-    f[5] = (f[1] < 0 || f[2] < 0) ? -1.0 : f[5];
-    f[6] = (f[0] < 0 || f[3] < 0) ? -1.0 : f[6];
-    f[7] = (f[1] < 0 || f[3] < 0) ? -1.0 : f[7];
+    f[4] = (f[0] < 0 || f[2] < 0) ? -1.0f : f[4];
+    f[5] = (f[1] < 0 || f[2] < 0) ? -1.0f : f[5];
+    f[6] = (f[0] < 0 || f[3] < 0) ? -1.0f : f[6];
+    f[7] = (f[1] < 0 || f[3] < 0) ? -1.0f : f[7];
     for (int d = 0; d < 8; ++d) {
       if (f[d] < 0) continue;
       const std::uint32_t n = i + offset[d];
-      if (ws.stamp[n] == closed) continue;
+      Node& nd = nodes[n];
+      if (nd.stamp == closed) continue;
       const double ng = gi + (d >= 4 ? kSqrt2 : 1.0) * f[d];
-      if (ws.stamp[n] == open && ng >= ws.g[n]) continue;
-      ws.g[n] = ng, ws.stamp[n] = open, ws.parent_dir[n] = static_cast<std::uint8_t>(d);
+      if (nd.stamp == open && ng >= nd.g) continue;
+      nd.g = ng, nd.stamp = open, ws.parent_dir[n] = static_cast<std::uint8_t>(d);
       ws.open_list.push({ng + h(n), static_cast<float>(ng), n});
     }
   }

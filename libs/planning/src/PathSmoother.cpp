@@ -38,7 +38,7 @@ double segmentCost(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Cos
     if (tx < ty - 1e-9) c.x() += sx, tx += dtx;
     else if (ty < tx - 1e-9) c.y() += sy, ty += dty;
     else {  // exactly through a corner: it touches both side cells, so they must be passable too
-      for (const Eigen::Vector2i side : {Eigen::Vector2i(c.x() + sx, c.y()), Eigen::Vector2i(c.x(), c.y() + sy)})
+      for (const Eigen::Vector2i& side : {Eigen::Vector2i(c.x() + sx, c.y()), Eigen::Vector2i(c.x(), c.y() + sy)})
         if (!g.inBounds(side) || tc.factor[costmap.cells[g.index(side)]] < 0) return -1;
       c.x() += sx, c.y() += sy, tx += dtx, ty += dty;
     }

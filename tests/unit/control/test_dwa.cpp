@@ -66,7 +66,7 @@ TEST(Dwa, NeverPicksACollidingTrajectory) {
       boxes.push_back({x, y, x + 0.2 + 0.6 * u(rng), y + 0.2 + 0.6 * u(rng)});
     }
     const planning::Costmap cm = scene::costmapOf(scene::boxes(10, 10, boxes), 0.25);
-    DwaController dwa({}, {}, fp, 0.05);
+    DwaController dwa({}, {}, fp);
     for (int trial = 0; trial < 12; ++trial) {
       const Pose2 T(1 + 8 * u(rng), 1 + 8 * u(rng), 2 * M_PI * u(rng));
       if (cm.costAt(T.translation()) >= planning::cost::kInscribed) continue;
@@ -118,7 +118,7 @@ TEST(Dwa, TurnsTowardsAPathBehind) {
 
 TEST(Dwa, RawScanPointStopsForwardMotion) {
   const planning::Costmap cm = scene::costmapOf(scene::boxes(10, 4, {}), 0.25);
-  DwaController dwa({}, {}, planning::Footprint::circle(0.25), 0.05);
+  DwaController dwa({}, {}, planning::Footprint::circle(0.25));
   const auto path = scene::line({1, 2}, {9, 2});
   // An obstacle 0.45 m ahead that only the scan sees (e.g. a chair leg).
   const ControlResult r = dwa.computeCommand({Pose2(1, 2, 0), {0.3, 0.0}, path, cm, {{0.45, 0.0}}});
@@ -131,7 +131,7 @@ TEST(Dwa, RawScanPointStopsForwardMotion) {
 
 TEST(Dwa, BoxedInReportsNoLegalTrajectoryAndBrakes) {
   const planning::Costmap cm = scene::costmapOf(scene::boxes(6, 6, {}), 0.25);
-  DwaController dwa({}, {}, planning::Footprint::circle(0.25), 0.05);
+  DwaController dwa({}, {}, planning::Footprint::circle(0.25));
   std::vector<Eigen::Vector2d> ring;
   for (int k = 0; k < 72; ++k) ring.emplace_back(0.32 * std::cos(k * M_PI / 36), 0.32 * std::sin(k * M_PI / 36));
   const ControlResult r = dwa.computeCommand({Pose2(3, 3, 0), {0.2, 0.3}, scene::line({3, 3}, {5, 3}), cm, ring});

@@ -40,8 +40,7 @@ struct ControlResult {
 
 class DwaController {
  public:
-  DwaController(const DwaParams& dwa, const CriticParams& critics, const planning::Footprint& footprint,
-                double scan_margin_m = 0.05);
+  DwaController(const DwaParams& dwa, const CriticParams& critics, const planning::Footprint& footprint);
 
   ControlResult computeCommand(const ControlInput& in);
   const DwaParams& params() const { return dwa_; }
@@ -50,7 +49,6 @@ class DwaController {
   DwaParams dwa_;
   CriticList critics_;
   planning::Footprint footprint_;
-  double scan_margin_m_;
 };
 
 /// Index of the path point nearest to p.

@@ -16,6 +16,7 @@ struct DwaParams {
   double sim_dt_s = 0.1;
   int v_samples = 11;
   int w_samples = 21;
+  double scan_margin_m = 0.05;  ///< raw scan points closer than footprint + this are contact
 
   template <class V>
   void visit(V& v) {
@@ -29,6 +30,8 @@ struct DwaParams {
     v.field("sim_dt_s", sim_dt_s, "rollout step", config::positive());
     v.field("v_samples", v_samples, "linear velocity samples in the window", config::between(1, 1000));
     v.field("w_samples", w_samples, "angular velocity samples in the window", config::between(1, 1000));
+    v.field("scan_margin_m", scan_margin_m, "safety margin around the footprint for raw scan points",
+            config::nonNegative());
   }
   void validate() const {
     if (min_v_mps >= max_v_mps) throw config::InvalidParam("min_v_mps", "must be below max_v_mps");

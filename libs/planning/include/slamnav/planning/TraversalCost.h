@@ -10,16 +10,19 @@
 
 namespace slamnav::planning {
 
-/// Per-cost multipliers of the edge length; negative = impassable.
+/// Per-cost multipliers of the edge length; negative = impassable. Stored as
+/// float (the planner packs them into its 16-byte cells); this table *is* the
+/// graph's weights, so every user (planner, smoother, tests) agrees exactly.
 struct TraversalCost {
-  std::array<double, 256> factor{};
+  std::array<float, 256> factor{};
 
   /// cost_weight 0 gives the geometric shortest path; unknown cells cost like
   /// free ones when allowed, else they block.
   TraversalCost(double cost_weight, bool allow_unknown) {
     for (int c = 0; c < 256; ++c)
-      factor[c] = c <= cost::kMaxNonObstacle ? 1.0 + cost_weight * c / double(cost::kMaxNonObstacle) : -1.0;
-    if (allow_unknown) factor[cost::kUnknown] = 1.0;
+      factor[c] = static_cast<float>(c <= cost::kMaxNonObstacle ? 1.0 + cost_weight * c / double(cost::kMaxNonObstacle)
+                                                                  : -1.0);
+    if (allow_unknown) factor[cost::kUnknown] = 1.0f;
   }
   bool passable(std::uint8_t c) const { return factor[c] >= 0; }
 };
