@@ -65,6 +65,7 @@ LinearSystem icpSystem(const Points2& source, const MatchTarget& target, const c
       const double r = n.dot(rb);
       const double w = kernel.weight(r);
       sys.H_line += w * j.transpose() * j;
+      sys.sum2_line += r * r;
       ++sys.line_pairs;
       if (point_to_line) {
         sys.H += w * j.transpose() * j;
@@ -78,6 +79,7 @@ LinearSystem icpSystem(const Points2& source, const MatchTarget& target, const c
       sys.H += w * J.transpose() * J;
       sys.g += w * J.transpose() * rb;
     }
+    sys.sum2_point += nb->distance2;
     ++sys.pairs;
   }
   return sys;
@@ -137,26 +139,15 @@ AlignmentQuality evaluateAlignment(const Points2& source, const MatchTarget& tar
   plain.kernel = "none";
   const detail::LinearSystem sys =
       detail::icpSystem(source, target, T_target_source, p.inlier_distance_m, 1.0, plain, true);
-  // Residuals of the same pairs (point-to-line where a normal exists).
-  double sum2_line = 0, sum2_point = 0;
-  std::size_t n_all = 0;
-  for (const auto& ps : source) {
-    const Eigen::Vector2d pw = T_target_source * ps;
-    const auto nb = target.nearest(pw, p.inlier_distance_m);
-    if (!nb) continue;
-    ++n_all;
-    sum2_point += nb->distance2;
-    const Eigen::Vector2d d = pw - target.points()[nb->index];
-    if (target.hasNormal(nb->index)) sum2_line += std::pow(target.normal(nb->index).dot(d), 2);
-  }
+  const std::size_t n_all = sys.pairs;
   q.inliers = n_all;
   q.overlap = double(n_all) / double(source.size());
   if (n_all == 0) return q;
-  q.fitness_m = std::sqrt(sum2_point / double(n_all));
+  q.fitness_m = std::sqrt(sys.sum2_point / double(n_all));
   // Only the line pairs: point pairs at corners and isolated returns help the
   // fit but would overstate what a corridor constrains.
   const double dof = std::max(1.0, double(sys.line_pairs) - 3.0);
-  const double sigma2 = std::max(sum2_line / dof, p.min_residual_sigma_m * p.min_residual_sigma_m);
+  const double sigma2 = std::max(sys.sum2_line / dof, p.min_residual_sigma_m * p.min_residual_sigma_m);
   q.information = sys.H_line / sigma2;
   const detail::Step probe = detail::solveStep(sys, detail::rmsRadius(source), p.degeneracy_eigen_ratio);
   q.degenerate_dims = probe.degenerate_dims;

@@ -21,6 +21,8 @@ struct LinearSystem {
   /// constrains, used to find degenerate directions.
   Eigen::Matrix3d H_line = Eigen::Matrix3d::Zero();
   std::size_t line_pairs = 0;
+  double sum2_line = 0.0;   ///< unweighted squared point-to-line residuals of the line pairs
+  double sum2_point = 0.0;  ///< squared nearest-neighbour distances of all pairs
 };
 
 struct Step {

@@ -5,7 +5,6 @@
 //
 //   build/bin/bench_odometry2d [--docs PATH | --no-docs]
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -13,6 +12,7 @@
 #include <sstream>
 
 #include "../../unit/odometry/CarmenLog.h"
+#include "CpuClock.h"
 #include "MrptIcp.h"
 #include "slamnav/common/MarkedSection.h"
 #include "slamnav/odometry/LidarOdometry.h"
@@ -20,7 +20,6 @@
 
 using namespace slamnav;
 using namespace slamnav::odometry;
-using Clock = std::chrono::steady_clock;
 
 namespace {
 const std::string kShared = SLAMNAV_SHARED_DATASETS;
@@ -81,11 +80,11 @@ using MatchFn = std::function<std::pair<common::Pose2, bool>(const Pair&)>;
 
 Stats run(const std::string& name, const std::vector<Pair>& pairs, const MatchFn& fn) {
   Stats s{name, {}, {}, 0, 0};
-  const auto t0 = Clock::now();
+  const double t0 = bench::threadCpuSeconds();
   std::vector<std::pair<common::Pose2, bool>> res;
   res.reserve(pairs.size());
   for (const auto& p : pairs) res.push_back(fn(p));
-  s.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  s.seconds = bench::threadCpuSeconds() - t0;
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     const common::Pose2 e = common::between(pairs[i].truth, res[i].first);
     s.et.push_back(std::hypot(e.x, e.y));
@@ -121,7 +120,7 @@ std::string table(const std::string& title, const std::vector<Pair>& pairs, cons
   o.precision(2);
   o << "\n**" << title << "** (" << pairs.size() << " pairs)\n\n"
     << "| matcher | declared ok | e_t median [cm] | e_t p90 [cm] | e_yaw median [deg] | e_yaw p90 [deg] "
-       "| within 5 cm & 1 deg | time/match [ms] | speed vs CICP-LM | median e_t vs CICP-LM |\n"
+       "| within 5 cm & 1 deg | CPU/match [ms] | speed vs CICP-LM | median e_t vs CICP-LM |\n"
     << "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : all) {
     int good = 0;
@@ -159,7 +158,7 @@ int main(int argc, char** argv) {
   std::ostringstream md;
   md << "## 2D scan matching and lidar odometry (libs/odometry)\n\n"
      << "Reproduce: `cmake --build build --target bench_odometry2d && build/bin/bench_odometry2d` "
-        "(Release, one run, this machine; times are wall-clock on a shared 2-core box).\n\n"
+        "(Release, one run; times are CPU time of the benchmark thread, since this 2-core box is shared).\n\n"
      << "Same preprocessed points (range 0.1-30 m, 5 cm voxels) and the same initial guess (the log's odometry) "
         "for every matcher. Our time includes building the target (k-d tree, normals); MRPT's includes its "
         "point maps. MRPT CICP runs the [ICP] section of `icp-slam_demo_LM.ini` with decimation 1. "

@@ -1,10 +1,10 @@
 // Whole-log lidar odometry: ours (scan to local map) vs MRPT's ICP-SLAM map
 // builder, same scans and odometry, scored at the ground-truth poses.
-#include <chrono>
 #include <iostream>
 #include <sstream>
 
 #include "../../unit/odometry/CarmenLog.h"
+#include "CpuClock.h"
 #include "MrptIcpSlam.h"
 #include "slamnav/odometry/LidarOdometry.h"
 #include "slamnav/odometry/ScanPreprocessor.h"
@@ -48,13 +48,13 @@ std::string runLog(const std::string& label, const std::string& log_path, const 
   for (std::size_t i = 0; i < scans.size(); ++i) {
     std::optional<common::Pose2> inc;
     if (i > 0) inc = common::between(scans[i - 1].T_odom_base, scans[i].T_odom_base);
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = bench::threadCpuSeconds();
     const OdometryResult r = odo.registerFrame(preprocessScan(test::toPolar(scans[i]), pre), scans[i].stamp_s, inc);
-    const auto t1 = std::chrono::steady_clock::now();
+    const double t1 = bench::threadCpuSeconds();
     const common::Pose2 p = mrpt.process(scans[i].ranges_m, pre.max_range_m, scans[i].stamp_s, inc);
-    const auto t2 = std::chrono::steady_clock::now();
-    t_ours += std::chrono::duration<double>(t1 - t0).count();
-    t_peer += std::chrono::duration<double>(t2 - t1).count();
+    const double t2 = bench::threadCpuSeconds();
+    t_ours += t1 - t0;
+    t_peer += t2 - t1;
     const auto g = gt.find(scans[i].stamp_s);
     if (g == gt.end()) continue;
     ours.push_back(r.T_odom_base);
@@ -77,8 +77,8 @@ std::string odometrySection() {
   const std::string d = SLAMNAV_SHARED_DATASETS;
   std::ostringstream o;
   o << "\n**Lidar odometry over whole logs** (no loop closure; scored at the ground-truth poses: ATE after "
-       "planar alignment, RPE between consecutive ground-truth poses; scans/s = registration incl. "
-       "preprocessing, single thread)\n\n"
+       "planar alignment, RPE between consecutive ground-truth poses; scans/s = CPU time of "
+       "registration incl. preprocessing, single thread)\n\n"
     << "| log | system | ATE [m] | RPE [m] | RPE [deg] | scans/s | speed vs MRPT |\n|---|---|---|---|---|---|---|\n";
   o << runLog("ACES (radish, real odometry, 7374 scans)", d + "/radish/aces.clf.gz", d + "/radish/aces.gt.tum");
   o << runLog("Intel (radish, real odometry, 13631 scans)", d + "/radish/intel.clf.gz", d + "/radish/intel.gt.tum");
