@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "slamnav/planning/CostmapWindow.h"
 #include "slamnav/planning/DistanceTransform.h"
 #include "slamnav/planning/RayTrace.h"
 
@@ -93,7 +94,9 @@ Costmap DynamicLayer::apply(const Costmap& base, double now_s) {
   decay(now_s);
   Costmap out = base;
   if (marked_.empty()) return out;
-  // Window: the marks' bounding box grown by the radius where the cost drops below cutoff.
+  const Eigen::Vector2i off = windowOffset(geometry_, base.geometry);  // base's origin in layer cells
+  // Work area: the marks' bounding box grown by the radius where the cost drops
+  // below cutoff, clipped to base. Marks outside base still count.
   const double reach_m = std::max(p_.cost_length_m * std::log(p_.cost_gain / p_.cost_cutoff), base.inscribed_radius_m);
   const int pad = static_cast<int>(std::ceil(reach_m / geometry_.resolution_m)) + 1;
   int x0 = geometry_.width, y0 = geometry_.height, x1 = -1, y1 = -1;
@@ -101,27 +104,33 @@ Costmap DynamicLayer::apply(const Costmap& base, double now_s) {
     const int cx = static_cast<int>(i % geometry_.width), cy = static_cast<int>(i / geometry_.width);
     x0 = std::min(x0, cx), y0 = std::min(y0, cy), x1 = std::max(x1, cx), y1 = std::max(y1, cy);
   }
-  x0 = std::max(0, x0 - pad), y0 = std::max(0, y0 - pad);
-  x1 = std::min(geometry_.width - 1, x1 + pad), y1 = std::min(geometry_.height - 1, y1 + pad);
-  const int w = x1 - x0 + 1, h = y1 - y0 + 1;
+  x0 = std::max(off.x(), x0 - pad), y0 = std::max(off.y(), y0 - pad);
+  x1 = std::min(off.x() + base.geometry.width - 1, x1 + pad), y1 = std::min(off.y() + base.geometry.height - 1, y1 + pad);
+  if (x1 < x0 || y1 < y0) return out;
+  // The transform runs on the work area plus the pad, so marks just outside it count.
+  const int ex0 = std::max(0, x0 - pad), ey0 = std::max(0, y0 - pad);
+  const int w = std::min(geometry_.width - 1, x1 + pad) - ex0 + 1, h = std::min(geometry_.height - 1, y1 + pad) - ey0 + 1;
   std::vector<std::uint8_t> mask(static_cast<std::size_t>(w) * h, 0);
-  for (std::uint32_t i : marked_)
-    mask[(i / geometry_.width - y0) * w + (i % geometry_.width - x0)] = 1;
-  const std::vector<float> d = distanceToMarked(mask, w, h);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      const double d_m = d[y * w + x] * geometry_.resolution_m;
-      if (d_m > reach_m) continue;
-      std::uint8_t& c = out.at(x0 + x, y0 + y);
-      if (d_m <= 0) { c = cost::kLethal; continue; }
-      if (c == cost::kLethal || c == cost::kInscribed) continue;
-      if (d_m <= base.inscribed_radius_m) { c = cost::kInscribed; continue; }
-      if (c == cost::kUnknown) continue;  // stays unknown: no echo says otherwise
-      const double dyn = c + p_.cost_gain * std::exp(-d_m / p_.cost_length_m);
-      c = static_cast<std::uint8_t>(std::lround(std::min(dyn, p_.cost_cap)));
-    }
+  for (std::uint32_t i : marked_) {
+    const int mx = static_cast<int>(i % geometry_.width) - ex0, my = static_cast<int>(i / geometry_.width) - ey0;
+    if (mx >= 0 && my >= 0 && mx < w && my < h) mask[my * w + mx] = 1;
   }
+  const std::vector<float> d = distanceToMarked(mask, w, h);
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      const double d_m = d[(y - ey0) * w + (x - ex0)] * geometry_.resolution_m;
+      if (d_m <= reach_m) addDynamicCost(out.at(x - off.x(), y - off.y()), d_m, base.inscribed_radius_m);
+    }
   return out;
+}
+
+void DynamicLayer::addDynamicCost(std::uint8_t& c, double d_m, double inscribed_m) const {
+  if (d_m <= 0) { c = cost::kLethal; return; }
+  if (c == cost::kLethal || c == cost::kInscribed) return;
+  if (d_m <= inscribed_m + 1e-6) { c = cost::kInscribed; return; }
+  if (c == cost::kUnknown) return;  // stays unknown: no echo says otherwise
+  const double dyn = c + p_.cost_gain * std::exp(-d_m / p_.cost_length_m);
+  c = static_cast<std::uint8_t>(std::lround(std::min(dyn, p_.cost_cap)));
 }
 
 }  // namespace slamnav::planning

@@ -12,6 +12,7 @@
 #include "OfficeMap.h"
 #include "slamnav/control/DwaController.h"
 #include "slamnav/planning/AStarPlanner.h"
+#include "slamnav/planning/CostmapWindow.h"
 #include "slamnav/planning/DynamicLayer.h"
 #include "slamnav/planning/InflationLayer.h"
 #include "slamnav/planning/PathBlocked.h"
@@ -102,12 +103,17 @@ std::string runDwaBench() {
     const planning::LaserScan2 scan = simulateScan(world, T, 0.1 * k);
     double t0 = cpuMs();
     layer.addScan(scan);
-    const planning::Costmap cm = layer.apply(base, 0.1 * k);
+    // The controller's 8 m rolling window (local costmap) every cycle...
+    const planning::Costmap cm = layer.apply(extractWindow(base, T.translation(), 8.0), 0.1 * k);
     layer_ms.push_back(cpuMs() - t0);
     const std::vector<Eigen::Vector2d> pts = scanPointsBase(scan);
-    if (planning::isPathBlocked(path, cm, control::closestPathIndex(path, T.translation()))) {
-      const auto again = planner.plan(cm, T.translation(), goal);
-      if (again.ok()) path = planning::smoothPath(again.points, cm, {}).points, ++replans;
+    // ...and the whole map at 1 Hz for the blocked-path check and replanning.
+    if (k % 10 == 0) {
+      const planning::Costmap global = layer.apply(base, 0.1 * k);
+      if (planning::isPathBlocked(path, global, control::closestPathIndex(path, T.translation()))) {
+        const auto again = planner.plan(global, T.translation(), goal);
+        if (again.ok()) path = planning::smoothPath(again.points, global, {}).points, ++replans;
+      }
     }
     t0 = cpuMs();
     const control::ControlResult r = dwa.computeCommand({T, v, path, cm, pts});
@@ -123,8 +129,8 @@ std::string runDwaBench() {
   md << "### Local controller: DWA cycle (slamnav), closed loop with the dynamic layer\n\n"
         "20 m × 20 m office (400 × 400 cells), circular robot r = 0.25 m, seed limits (0.5 m/s, 1 rad/s, 0.8 m/s², "
         "2 rad/s²), 3 s rollouts at 0.1 s, 11 × 22 samples per cycle, 360-beam simulated scan (raw-scan check on every "
-        "rollout pose), a 0.4 m box missing from the static map on the route (seen by the scan → dynamic layer → `isPathBlocked` → A* replan on the live costmap). Thread CPU time per cycle; replanning time is not in the DWA column.\n\n"
-        "| cycles | rollouts / cycle | DWA mean ms | p50 | p99 | max | dynamic layer (scan + apply) mean ms | "
+        "rollout pose), a 0.4 m box missing from the static map on the route (seen by the scan → dynamic layer → `isPathBlocked` at 1 Hz → A* replan on the live costmap). The controller works on an 8 m rolling window of the layered costmap. Thread CPU time per cycle; replanning is not in the DWA column.\n\n"
+        "| cycles | rollouts / cycle | DWA mean ms | p50 | p99 | max | local costmap (scan into layer + 8 m window) mean ms | "
         "cycles without a legal rollout | replans | contacts | arrived |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   double mean = 0, lmean = 0;
   for (double x : dwa_ms) mean += x / dwa_ms.size();

@@ -112,3 +112,36 @@ TEST(DynamicLayer, FarEchoesOnlyClear) {
   layer.addScan(ray(3.0, 0.0));
   EXPECT_EQ(layer.markCount(), 0u);
 }
+
+#include "slamnav/planning/CostmapWindow.h"
+
+TEST(DynamicLayer, WindowMatchesTheFullMapAndSeesMarksOutsideIt) {
+  const Costmap base = staticMap();
+  DynamicLayer layer(base, DynamicLayerParams{});
+  layer.addScan(ray(3.0, 0.0));  // mark at (4, 5)
+  const Costmap full = layer.apply(base, 0.0);
+  // A 2 m window centred 1.5 m beside the mark: the mark itself is outside it.
+  const Costmap win = layer.apply(extractWindow(base, {5.5, 5.0}, 2.0), 0.0);
+  const Eigen::Vector2i off = windowOffset(base.geometry, win.geometry);
+  int differing = 0, raised = 0;
+  for (int y = 0; y < win.geometry.height; ++y)
+    for (int x = 0; x < win.geometry.width; ++x) {
+      differing += win.at(x, y) != full.at(x + off.x(), y + off.y());
+      raised += win.at(x, y) > base.at(x + off.x(), y + off.y());
+    }
+  EXPECT_EQ(differing, 0);
+  EXPECT_GT(raised, 1000);
+}
+
+TEST(CostmapWindow, CropsAlignedAndPadsWithLethal) {
+  const Costmap base = staticMap();
+  const Costmap w = extractWindow(base, {0.325, 0.325}, 1.0);  // centre of cell (6, 6); hangs over the corner
+  EXPECT_EQ(w.geometry.width, 20);
+  const Eigen::Vector2i off = windowOffset(base.geometry, w.geometry);
+  EXPECT_EQ(off, Eigen::Vector2i(-4, -4));
+  EXPECT_EQ(w.at(0, 0), cost::kLethal);
+  EXPECT_EQ(w.at(10, 10), base.at(6, 6));
+  Costmap shifted = w;
+  shifted.geometry.origin_x_m += 0.01;
+  EXPECT_THROW(windowOffset(base.geometry, shifted.geometry), std::invalid_argument);
+}

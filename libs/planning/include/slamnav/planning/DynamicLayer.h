@@ -2,6 +2,8 @@
 // explain, clears every cell a ray passes through (max-range rays too), and
 // forgets marks not re-observed within decay_time_s, so no ghost obstacles.
 // Cost near a mark: min(base + gain * exp(-d / length), cap) (seed 001 §4.1).
+// With the seed's length 2 m the extra cost is 37 % of the gain at 2 m and 8 %
+// at 5 m (the seed's "13 % / 0.7 %" are exp(-d), i.e. a 1 m length).
 #pragma once
 
 #include <cstdint>
@@ -50,7 +52,9 @@ class DynamicLayer {
   void addScan(const LaserScan2& scan);
   /// Drop marks older than decay_time_s at now_s.
   void decay(double now_s);
-  /// base with the dynamic costs of the live marks (after decay(now_s)).
+  /// base with the dynamic costs of the live marks (after decay(now_s)). base is
+  /// the static costmap or any window of it (see CostmapWindow.h), e.g. the
+  /// controller's local costmap; marks outside it still raise cost inside it.
   Costmap apply(const Costmap& base, double now_s);
 
   /// Live marks (exact right after decay() or apply()).
@@ -60,6 +64,7 @@ class DynamicLayer {
  private:
   void clearRay(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bool include_end);
   void mark(std::size_t index, double stamp_s);
+  void addDynamicCost(std::uint8_t& cell, double d_m, double inscribed_m) const;
 
   DynamicLayerParams p_;
   GridGeometry geometry_;
