@@ -98,7 +98,7 @@ int runMap(const Args& raw) {
   slam::Slam2D slam(cfg.slam2d);
   const RunState st = feed(stream, slam, cfg.pipeline.scan_label);
   slam.finish();
-  const auto files = slam::writeSlam2DOutputs(out, slam, st.keyframe_scans);
+  const auto files = slam::writeSlam2DOutputs(out, slam, st.keyframe_scans, cfg.mapping);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   common::writeFileAtomically(out + "/report.json", report(slam, st, stream.report(), seconds).dump() + "\n");
   const auto& s = slam.stats();

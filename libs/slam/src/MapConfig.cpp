@@ -9,6 +9,7 @@ MapConfig loadMapConfig(config::Loader& loader) {
   c.pipeline = loader.load<PipelineParams>("pipeline");
   c.ingest = io::loadIngestParams(loader);
   c.slam2d = loadSlam2DConfig(loader);
+  c.mapping = mapping::loadMappingConfig(loader);
   loader.finish();
   return c;
 }

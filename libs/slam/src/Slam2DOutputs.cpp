@@ -6,6 +6,7 @@
 #include "slamnav/backend/GraphFile.h"
 #include "slamnav/common/AtomicFile.h"
 #include "slamnav/eval/TumFile.h"
+#include "slamnav/mapping/MapOutputs.h"
 
 namespace slamnav::slam {
 namespace {
@@ -34,7 +35,8 @@ std::string formatLoopClosures(const std::vector<LoopRecord>& loops) {
 }
 
 Slam2DOutputFiles writeSlam2DOutputs(const std::string& dir, const Slam2D& slam,
-                                     const std::vector<std::shared_ptr<mrpt::obs::CObservation2DRangeScan>>&) {
+                                     const std::vector<std::shared_ptr<mrpt::obs::CObservation2DRangeScan>>& kf_scans,
+                                     const mapping::MappingConfig& mapping) {
   Slam2DOutputFiles out;
   eval::writeTum(dir + "/trajectory.tum", toTrajectory(slam.trajectory()));
   out.written.push_back("trajectory.tum");
@@ -45,6 +47,12 @@ Slam2DOutputFiles writeSlam2DOutputs(const std::string& dir, const Slam2D& slam,
   out.written.push_back("graph.g2o");
   common::writeFileAtomically(dir + "/loop_closures.csv", formatLoopClosures(slam.loops()));
   out.written.push_back("loop_closures.csv");
+  // Maps from the optimised keyframes and their scans.
+  std::vector<mapping::PosedScan> posed;
+  for (std::size_t k = 0; k < kf_scans.size() && k < slam.graph().size(); ++k)
+    posed.push_back({slam.graph().pose(k), kf_scans[k]});
+  const mapping::MapProducts maps = mapping::buildMaps(posed, mapping.grid, mapping.points);
+  for (const auto& f : mapping::writeMapOutputs(dir, posed, maps, mapping.output)) out.written.push_back(f);
   return out;
 }
 

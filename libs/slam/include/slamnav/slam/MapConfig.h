@@ -3,6 +3,7 @@
 #pragma once
 
 #include "slamnav/io/IngestParams.h"
+#include "slamnav/mapping/MappingConfig.h"
 #include "slamnav/slam/PipelineParams.h"
 #include "slamnav/slam/Slam2DConfig.h"
 
@@ -12,6 +13,7 @@ struct MapConfig {
   PipelineParams pipeline;
   io::IngestParams ingest;
   Slam2DConfig slam2d;
+  mapping::MappingConfig mapping;
 };
 
 /// Loads every section and calls loader.finish() (unknown sections are errors).

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "slamnav/mapping/MappingConfig.h"
 #include "slamnav/slam/Slam2D.h"
 
 namespace mrpt::obs {
@@ -21,7 +22,8 @@ struct Slam2DOutputFiles {
 
 /// `keyframe_scans[k]` is the observation behind keyframe k (for the maps).
 Slam2DOutputFiles writeSlam2DOutputs(const std::string& dir, const Slam2D& slam,
-                                     const std::vector<std::shared_ptr<mrpt::obs::CObservation2DRangeScan>>& keyframe_scans);
+                                     const std::vector<std::shared_ptr<mrpt::obs::CObservation2DRangeScan>>& keyframe_scans,
+                                     const mapping::MappingConfig& mapping);
 
 /// loop_closures.csv text: every candidate with its scores and decision.
 std::string formatLoopClosures(const std::vector<LoopRecord>& loops);
