@@ -1,5 +1,5 @@
 // Test helper: a tiny CARMEN FLASER reader that puts every scan at its
-// ground-truth pose from the matching .gt.tum. CARMEN's ray i points at
+// ground-truth pose from the matching .gt.tum (or at its odometry pose). CARMEN's ray i points at
 // -90 + i deg (right to left): MRPT's symmetric scan of 179 deg turned by
 // -0.5 deg (the convention libs/io measured on the published ground truth, and
 // the one that puts most ACES endpoints on walls here too). Ranges >= 49 m = no echo.
@@ -19,7 +19,8 @@ namespace testdata {
 
 inline std::vector<slamnav::mapping::PosedScan> carmenScansAtGroundTruth(const std::string& log,
                                                                          const std::string& gt_tum,
-                                                                         std::size_t max_scans) {
+                                                                         std::size_t max_scans,
+                                                                         bool at_odometry = false) {
   const auto gt = slamnav::eval::readTum(gt_tum);
   std::vector<slamnav::mapping::PosedScan> out;
   gzFile f = gzopen(log.c_str(), "rb");
@@ -48,7 +49,7 @@ inline std::vector<slamnav::mapping::PosedScan> carmenScansAtGroundTruth(const s
     scan->timestamp = mrpt::Clock::fromDouble(stamp);
     const auto i = gt.nearest(stamp, 1e-4);
     if (!i) continue;
-    out.push_back({gt[*i].planar(), scan});
+    out.push_back({at_odometry ? slamnav::common::Pose2(x, y, th) : gt[*i].planar(), scan});
   }
   gzclose(f);
   return out;

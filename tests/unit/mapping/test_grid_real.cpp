@@ -11,10 +11,12 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "CarmenScans.h"
+#include "slamnav/mapping/GridMapBuilder.h"
 #include "slamnav/mapping/GridMapFile.h"
 #include "slamnav/mapping/GridMapStats.h"
 #include "slamnav/mapping/MapOutputs.h"
 #include "slamnav/mapping/PriorMap.h"
+#include "slamnav/mapping/ScanAgreement.h"
 #include "slamnav/mapping/SimpleMapFile.h"
 
 using namespace slamnav;
@@ -54,33 +56,34 @@ std::vector<std::string> AcesMap::written_;
 
 TEST_F(AcesMap, BeamsEndInOccupiedCellsAndCrossFreeSpace) {
   ASSERT_EQ(scans_.size(), 200u);
-  const auto& g = *maps_.grid;
-  std::size_t beams = 0, end_occupied = 0, end_near_occupied = 0, mid_free = 0;
-  for (const auto& s : scans_)
-    for (std::size_t i = 0; i < s.scan->getScanSize(); i += 3) {
-      if (!s.scan->getScanRangeValidity(i) || s.scan->getScanRange(i) > 25.0f) continue;
-      ++beams;
-      const Eigen::Vector2d end = alongBeam(s, i, 1.0), mid = alongBeam(s, i, 0.5);
-      end_occupied += g.getPos(float(end.x()), float(end.y())) < 0.5;
-      bool near = false;
-      for (int dx = -1; dx <= 1; ++dx)
-        for (int dy = -1; dy <= 1; ++dy)
-          near |= g.getCell(g.x2idx(end.x()) + dx, g.y2idx(end.y()) + dy) < 0.5;
-      end_near_occupied += near;
-      mid_free += g.getPos(float(mid.x()), float(mid.y())) > 0.5;
-    }
-  const double occ = double(end_occupied) / beams, fre = double(mid_free) / beams;
-  const double near = double(end_near_occupied) / beams;
-  std::printf("ACES 200 scans: %zu beams, %.1f %% end in an occupied cell, %.1f %% within one cell of one, "
-              "%.1f %% free at mid-range\n", beams, 100 * occ, 100 * near, 100 * fre);
+  const auto a = mapping::scanAgreement(*maps_.grid, scans_, {3, 25.0});
+  std::printf("ACES 200 scans at ground truth: %zu beams, %.1f %% end in an occupied cell, %.1f %% within one cell "
+              "of one, %.1f %% free at mid-range\n",
+              a.beams, 100 * a.endpoint_occupied, 100 * a.endpoint_near_occupied, 100 * a.midbeam_free);
   // MRPT's fixed-point ray tracing puts an endpoint in its cell or a neighbour,
   // and the ground truth itself is good to a few cm (datasets/README.md).
-  EXPECT_GT(occ, 0.78);
-  EXPECT_GT(near, 0.96);
-  EXPECT_GT(fre, 0.98);
-  const auto st = mapping::gridMapStats(g);
+  EXPECT_GT(a.beams, 10000u);
+  EXPECT_GT(a.endpoint_occupied, 0.78);
+  EXPECT_GT(a.endpoint_near_occupied, 0.96);
+  EXPECT_GT(a.midbeam_free, 0.98);
+  const auto st = mapping::gridMapStats(*maps_.grid);
   EXPECT_GT(st.free, 5 * st.occupied);  // corridors: far more free than wall cells
   EXPECT_GT(st.knownAreaM2(), 200.0);
+}
+
+TEST_F(AcesMap, DriftingOdometryPosesGiveABlurredMap) {
+  const auto odom = testdata::carmenScansAtGroundTruth(kData + "/carmen/aces.log.gz", kData + "/carmen/aces.gt.tum",
+                                                       200, /*at_odometry=*/true);
+  const auto grid = mapping::buildGridMap(odom, {});
+  const auto a = mapping::scanAgreement(*grid, odom, {3, 25.0});
+  const auto good = mapping::scanAgreement(*maps_.grid, scans_, {3, 25.0});
+  std::printf("ACES 200 scans at odometry: %.1f %% end in an occupied cell, %.1f %% within one cell\n",
+              100 * a.endpoint_occupied, 100 * a.endpoint_near_occupied);
+  const auto so = mapping::gridMapStats(*grid), sg = mapping::gridMapStats(*maps_.grid);
+  std::printf("occupied cells: odometry %zu, ground truth %zu\n", so.occupied, sg.occupied);
+  // Doubled, blurred walls: fewer endpoints exactly on a wall, more wall cells.
+  EXPECT_LT(a.endpoint_occupied, good.endpoint_occupied - 0.05);
+  EXPECT_GT(double(so.occupied), 1.1 * double(sg.occupied));
 }
 
 TEST_F(AcesMap, GridmapFileReadsBackIdentical) {
