@@ -81,10 +81,45 @@ void BlockHessian::setZero() {
   g_.setZero();
 }
 
+namespace {
+
+using Stride = Eigen::OuterStride<>;
+
+/// Fixed-size path for factors of dimension R on variables of dimension C
+/// (SE(2): 3×3, SE(3): 6×6), where dynamic-size products would dominate.
+template <int R, int C>
+void addFixed(const std::vector<int>& vars, const std::vector<int>& blocks, const std::vector<int>& offset,
+              const std::vector<int>& col_nnz, const Linearization& lin, const Information& omega_dyn, double w,
+              double* values, Eigen::VectorXd& g) {
+  const int k = static_cast<int>(vars.size());
+  const Eigen::Matrix<double, R, R> omega = w * omega_dyn;
+  const Eigen::Matrix<double, R, 1> wr = omega * lin.r;
+  Eigen::Matrix<double, R, C> J[kMaxFactorKeys], W[kMaxFactorKeys];
+  for (int b = 0; b < k; ++b) {
+    J[b] = lin.J[b];
+    W[b].noalias() = omega * J[b];
+  }
+  for (int b = 0; b < k; ++b) {
+    if (offset[vars[b]] < 0) continue;
+    g.segment<C>(offset[vars[b]]).noalias() += J[b].transpose() * wr;
+    for (int a = 0; a < k; ++a) {
+      const int idx = blocks[a * k + b];
+      if (idx < 0) continue;
+      Eigen::Map<Eigen::Matrix<double, C, C>, 0, Stride> blk(values + idx, Stride(col_nnz[vars[b]]));
+      blk.noalias() += J[a].transpose() * W[b];
+    }
+  }
+}
+
+}  // namespace
+
 void BlockHessian::add(std::size_t f, const Linearization& lin, const Information& omega, double w) {
-  using Stride = Eigen::OuterStride<>;
   const auto& vars = vars_[f];
   const int k = static_cast<int>(vars.size());
+  bool uniform = true;
+  for (int v : vars) uniform = uniform && dim_[v] == omega.rows();
+  if (uniform && omega.rows() == 3) return addFixed<3, 3>(vars, block_[f], offset_, col_nnz_, lin, omega, w, H_.valuePtr(), g_);
+  if (uniform && omega.rows() == 6) return addFixed<6, 6>(vars, block_[f], offset_, col_nnz_, lin, omega, w, H_.valuePtr(), g_);
   const Residual wr = w * (omega * lin.r);
   double* values = H_.valuePtr();
   for (int b = 0; b < k; ++b) {

@@ -149,6 +149,7 @@ int main(int argc, char** argv) {
   else
     for (const auto& f : files) cmd += " " + f;
   std::vector<Row> rows;
+  if (std::getenv("BENCH_INCREMENTAL_ONLY")) files.clear();
   for (const auto& f : files) {
     rows.push_back(runFile(f, cap));
     const Row& r = rows.back();

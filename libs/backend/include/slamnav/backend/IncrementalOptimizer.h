@@ -31,7 +31,7 @@ namespace slamnav::backend {
 struct IncrementalParams {
   double relinearize_threshold = 0.01;   ///< max |Δ| component (m or rad) before re-linearising a variable
   int full_relinearize_every = 50;       ///< solve-updates between full re-linearisations (0: never)
-  int max_iterations_per_update = 2;     ///< Gauss–Newton steps per update
+  int max_iterations_per_update = 1;     ///< Gauss–Newton steps per update (iSAM2 takes one)
   double move_threshold = 1e-4;          ///< a pose "moved" when it changed by more (m or rad)
   std::string linear_solver = "auto";
 
