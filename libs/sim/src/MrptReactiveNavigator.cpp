@@ -8,8 +8,10 @@
 
 #include <cmath>
 #include <deque>
+#include <functional>
 #include <fstream>
 
+#include "slamnav/common/AtomicFile.h"
 #include "slamnav/common/Error.h"
 
 namespace slamnav::sim {
@@ -19,6 +21,33 @@ namespace {
 double footprintRadius(const RobotParams& robot) {
   const Shape2 s = robot.shape();
   return s.isCircle() ? s.radius() : -s.signedDistance({0, 0});
+}
+
+// MRPT's diff-drive PTGs check collisions against a polygon only (a circular
+// radius is ignored by them): a circle becomes a circumscribed 16-gon. The
+// margin grows the shape outward from its centre.
+mrpt::math::CPolygon mrptShape(const Shape2& shape, double margin_m) {
+  mrpt::math::CPolygon poly;
+  if (shape.isCircle()) {
+    const int n = 16;
+    const double R = (shape.radius() + margin_m) / std::cos(M_PI / n);
+    for (int i = 0; i < n; ++i) poly.AddVertex(R * std::cos(2 * M_PI * i / n), R * std::sin(2 * M_PI * i / n));
+    return poly;
+  }
+  for (const auto& p : shape.vertices()) {
+    const Eigen::Vector2d d = p - shape.center();
+    const Eigen::Vector2d q = p + d.normalized() * margin_m * std::sqrt(2.0);  // exact for boxes
+    poly.AddVertex(q.x(), q.y());
+  }
+  return poly;
+}
+
+// PTG collision grids depend on the shape: one cache folder per shape.
+std::string cacheDirFor(const std::string& base, const mrpt::math::CPolygon& shape) {
+  std::string key;
+  for (size_t i = 0; i < shape.size(); ++i)
+    key += std::to_string(std::lround(shape.GetVertex_x(i) * 1000)) + "," + std::to_string(std::lround(shape.GetVertex_y(i) * 1000)) + ";";
+  return base + "/shape_" + std::to_string(std::hash<std::string>{}(key) % 1000000007ULL);
 }
 
 }  // namespace
@@ -40,8 +69,12 @@ void MrptReactiveNavigator::configure(const RobotParams& robot) {
   cfg.write("CAbstractPTGBasedReactive", "holonomic_method", options_.holonomic_method);
   cfg.write("CAbstractPTGBasedReactive", "robotMax_V_mps", v);
   cfg.write("CAbstractPTGBasedReactive", "robotMax_W_degps", w);
-  if (!options_.ptg_cache_dir.empty())
-    cfg.write("CAbstractPTGBasedReactive", "ptg_cache_files_directory", options_.ptg_cache_dir);
+  const auto shape = mrptShape(robot.shape(), options_.shape_margin_m);
+  if (!options_.ptg_cache_dir.empty()) {
+    const std::string dir = cacheDirFor(options_.ptg_cache_dir, shape);
+    common::ensureDirectory(dir);
+    cfg.write("CAbstractPTGBasedReactive", "ptg_cache_files_directory", dir);
+  }
   const int n_ptg = cfg.read_int("CReactiveNavigationSystem", "PTG_COUNT", 0);
   for (int i = 0; i < n_ptg; ++i) {
     cfg.write("CReactiveNavigationSystem", "PTG" + std::to_string(i) + "_v_max_mps", v);
@@ -53,14 +86,7 @@ void MrptReactiveNavigator::configure(const RobotParams& robot) {
   // Its delay statistics are dumped to the console at destruction otherwise.
   const_cast<mrpt::system::CTimeLogger&>(nav_->getDelaysTimeLogger()).setMinLoggingLevel(mrpt::system::LVL_ERROR);
   nav_->loadConfigFile(cfg);
-  const Shape2 shape = robot.shape();
-  if (shape.isCircle()) {
-    nav_->changeRobotCircularShapeRadius(shape.radius());
-  } else {
-    mrpt::math::CPolygon poly;
-    for (const auto& p : shape.vertices()) poly.AddVertex(p.x(), p.y());
-    nav_->changeRobotShape(poly);
-  }
+  nav_->changeRobotShape(shape);
   nav_->initialize();
 }
 

@@ -27,8 +27,27 @@ Simulator::Simulator(WorldMap world, const RobotParams& robot, const OdometryNoi
       obstacles_(std::move(obstacles)) {}
 
 void Simulator::step(double dt_s) {
+  const double depth_before = staticPenetration();
+  const DiffDriveRobot before = robot_;
   robot_.step(dt_s);
+  const double depth_after = staticPenetration();
+  bumped_ = depth_after > 0 && depth_after >= depth_before - 1e-9;
+  if (bumped_) {
+    robot_ = before;
+    robot_.halt();
+    ++bumps_;
+  }
   time_s_ += dt_s;
+}
+
+double Simulator::staticPenetration() const {
+  const auto& T = robot_.T_world_base();
+  const Shape2 body = footprint_.transformed(T.x, T.y, T.yaw);
+  const double half_cell = 0.5 * world_.resolution();
+  double depth = 0;
+  for (const auto& p : world_.occupiedNear(body.center(), body.boundingRadius() + world_.resolution()))
+    depth = std::max(depth, half_cell - body.signedDistance(p));
+  return depth;
 }
 
 std::vector<Shape2> Simulator::obstacleShapesNow() const {
@@ -54,7 +73,7 @@ Clearance Simulator::clearance() const {
   const double half_cell = 0.5 * world_.resolution();
   for (const auto& p : world_.occupiedNear(body.center(), body.boundingRadius() + kClearanceSearchM))
     c.static_m = std::min(c.static_m, body.signedDistance(p) - half_cell);
-  if (c.static_m <= 0) {
+  if (c.static_m <= 0 || bumped_) {
     c.in_collision = true;
     c.touching = "map";
   }

@@ -55,6 +55,8 @@ class DiffDriveRobot {
   void command(double v_mps, double w_radps);
   /// Advance by dt seconds (exact arc integration over the step).
   void step(double dt_s);
+  /// The robot hit something solid: it stands still (the command stays).
+  void halt() { v_ = w_ = 0; }
 
   const common::Pose2& T_world_base() const { return T_world_base_; }
   /// Dead-reckoning pose in the odometry frame (equal to world at start, then drifts).

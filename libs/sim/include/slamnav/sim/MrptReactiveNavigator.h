@@ -23,6 +23,9 @@ struct MrptReactiveOptions {
   std::string ptg_cache_dir;           ///< where MRPT caches PTG collision grids ("" = no cache)
   double waypoint_spacing_m = 1.0;     ///< PlannerSimple2D minStepInReturnedPath
   double waypoint_tolerance_m = 0.5;   ///< intermediate waypoints count as reached within this
+  /// Safety margin added to the footprint MRPT is told about (its PTGs plan
+  /// paths that touch obstacles exactly otherwise).
+  double shape_margin_m = 0.03;
 };
 
 class MrptReactiveNavigator : public NavigatorUnderTest {

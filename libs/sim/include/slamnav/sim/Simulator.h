@@ -36,7 +36,7 @@ struct RobotParams {
 struct Clearance {
   double static_m = 0;     ///< footprint to the nearest occupied cell (capped at the search radius)
   double dynamic_m = 0;    ///< footprint to the nearest moving obstacle (capped likewise)
-  bool in_collision = false;
+  bool in_collision = false;  ///< overlapping, or the last step was blocked by the map
   std::string touching;    ///< "map" or the obstacle's name when in collision
   double min() const { return std::min(static_m, dynamic_m); }
 };
@@ -52,7 +52,12 @@ class Simulator {
 
   /// Body velocity command, applied from the next step on (clamped to the limits).
   void command(double v_mps, double w_radps) { robot_.command(v_mps, w_radps); }
+  /// Advance by dt. Static obstacles are solid: a step that would push the
+  /// footprint deeper into the map is undone and the robot halts (a bump);
+  /// moving obstacles can overlap the robot (they are counted, not blocked).
   void step(double dt_s);
+  /// Number of steps blocked by the static map so far.
+  int bumps() const { return bumps_; }
 
   double time() const { return time_s_; }
   /// The current time as an mrpt::Clock stamp in seconds (kEpochS + time()).
@@ -73,7 +78,11 @@ class Simulator {
   DiffDriveRobot robot_;
   Lidar lidar_;
   std::vector<MovingObstacle> obstacles_;
+  double staticPenetration() const;  ///< > 0: how deep the footprint is in the map
+
   double time_s_ = 0;
+  int bumps_ = 0;
+  bool bumped_ = false;  ///< the last step was blocked by the map
   double scan_time_s_ = -1;
   std::shared_ptr<mrpt::obs::CObservation2DRangeScan> scan_;
 };
