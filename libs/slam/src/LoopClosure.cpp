@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "slamnav/odometry/CorrelativeMatcher.h"
 #include "slamnav/odometry/MatchTarget.h"
 #include "slamnav/odometry/ScanPreprocessor.h"
 
@@ -26,21 +27,6 @@ Points2 buildSubmap(const std::vector<Points2>& kf_points, const std::vector<Pos
   return odometry::voxelDownsample(out, voxel_m);
 }
 
-namespace {
-// Starts around the estimate: the estimate itself first, then a 3x3x3 lattice.
-std::vector<Pose2> startPoses(const Pose2& guess, const LoopClosureParams& p) {
-  std::vector<Pose2> starts{guess};
-  const double a = p.search_yaw_deg * M_PI / 180.0;
-  for (int ix = -1; ix <= 1; ++ix)
-    for (int iy = -1; iy <= 1; ++iy)
-      for (int it = -1; it <= 1; ++it) {
-        if (ix == 0 && iy == 0 && it == 0) continue;
-        if ((p.search_xy_m == 0 && (ix || iy)) || (a == 0 && it)) continue;
-        starts.push_back(guess * Pose2(ix * p.search_xy_m, iy * p.search_xy_m, it * a));
-      }
-  return starts;
-}
-}  // namespace
 
 namespace {
 // Gates of one converged match: overlap, fitness, consistency with the drift
@@ -70,22 +56,29 @@ LoopDecision judge(const odometry::MatchResult& m, const Pose2& guess, double pa
 }
 }  // namespace
 
-LoopDecision verifyLoop(const Points2& current, const odometry::MatchTarget& submap, const Pose2& T_map_cand,
-                        const Pose2& T_map_cur, double path_m, const odometry::ScanMatcher& matcher,
+LoopDecision verifyLoop(const Points2& current, Submap& submap, const Pose2& T_map_cand, const Pose2& T_map_cur,
+                        double path_m, const odometry::ScanMatcher& matcher, const odometry::CorrelativeMatcher* wide,
                         const LoopClosureParams& p) {
   const Pose2 guess = T_map_cand.inverse() * T_map_cur;
-  // The estimate first; the other starts only when it fails (most loops pass at once).
   LoopDecision best;
   best.reason = "no start converged";
-  bool have = false;
-  for (const Pose2& start : startPoses(guess, p)) {
-    const odometry::MatchResult m = matcher.match(current, submap, start, p.max_correspondence_m);
-    if (!m.success()) continue;
-    LoopDecision d = judge(m, guess, path_m, p);
-    if (d.accepted) return d;
-    if (!have || d.overlap > best.overlap) best = d, have = true;
+  const odometry::MatchResult direct = matcher.match(current, *submap.target, guess, p.max_correspondence_m);
+  if (direct.success()) {
+    best = judge(direct, guess, path_m, p);
+    if (best.accepted || !wide) return best;
   }
-  return best;
+  if (!wide) return best;
+  const odometry::WideSearchResult found = wide->search(current, submap.gridFor(*wide), guess);
+  if (!found.found) {
+    if (!direct.success()) best.reason = "wide search found no pose";
+    return best;
+  }
+  const odometry::MatchResult refined =
+      matcher.match(current, *submap.target, found.T_target_source, p.max_correspondence_m);
+  if (!refined.success()) return best;
+  LoopDecision d = judge(refined, guess, path_m, p);
+  if (d.accepted || !direct.success()) d.reason = d.accepted ? "accepted (wide search)" : d.reason + " (wide search)";
+  return d.accepted || !direct.success() ? d : best;
 }
 
 }  // namespace slamnav::slam

@@ -14,6 +14,9 @@ Slam2D::Slam2D(const Slam2DConfig& config)
       odometry_(config.odometry, config.matcher),
       keyframe_selector_(config.keyframes),
       loop_matcher_(odometry::makeScanMatcher(config.loop_matcher)),
+      wide_matcher_(config.loop_closure.wide_search
+                        ? std::make_unique<odometry::CorrelativeMatcher>(config.loop_search, config.loop_matcher)
+                        : nullptr),
       graph_(config.graph),
       submaps_(config.loop_closure.submap_half_width, config.loop_closure.submap_voxel_m,
                config.odometry.normal_radius_m) {}
@@ -75,7 +78,8 @@ std::size_t Slam2D::closeLoops(std::size_t k, double stamp_s) {
     const auto submap = submaps_.get(kf_points_, graph_.poses(), c.keyframe);
     LoopRecord rec{k, c.keyframe, stamp_s, c.distance_m, c.gate_m, {}, -1};
     rec.decision = verifyLoop(kf_points_[k], *submap, graph_.pose(c.keyframe), graph_.pose(k),
-                              kf_path_m_[k] - kf_path_m_[c.keyframe], *loop_matcher_, config_.loop_closure);
+                              kf_path_m_[k] - kf_path_m_[c.keyframe], *loop_matcher_, wide_matcher_.get(),
+                              config_.loop_closure);
     if (rec.decision.accepted) {
       graph_.addLoop(c.keyframe, k, rec.decision.T_cand_cur, rec.decision.information);
       ++accepted;

@@ -16,6 +16,7 @@ Slam2DConfig loadSlam2DConfig(config::Loader& loader) {
   loop_defaults.max_iterations = 50;
   loop_defaults.max_correction_m = 3.0;
   c.loop_matcher = loader.load<odometry::MatcherParams>("loop_matcher", loop_defaults);
+  c.loop_search = loader.load<odometry::WideSearchParams>("loop_search");
   c.graph = loader.load<GraphParams>("graph");
   c.optimizer = loader.load<backend::OptimizerParams>("optimizer");
   return c;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "slamnav/odometry/CorrelativeMatcher.h"
+#include "slamnav/odometry/LikelihoodGrid.h"
 #include "slamnav/slam/LoopClosure.h"
 
 namespace slamnav::slam {
@@ -22,6 +24,11 @@ bool same(const std::vector<Pose2>& a, const std::vector<Pose2>& b) {
 }
 }  // namespace
 
+const odometry::LikelihoodGrid& Submap::gridFor(const odometry::CorrelativeMatcher& wide) {
+  if (!grid) grid = std::make_shared<const odometry::LikelihoodGrid>(wide.gridFor(target->points()));
+  return *grid;
+}
+
 SubmapCache::SubmapCache(std::size_t half_width, double voxel_m, double normal_radius_m, std::size_t capacity)
     : half_width_(half_width), voxel_m_(voxel_m), normal_radius_m_(normal_radius_m), capacity_(capacity) {}
 
@@ -35,7 +42,7 @@ std::vector<Pose2> SubmapCache::relativePoses(const std::vector<Pose2>& T_map_kf
   return rel;
 }
 
-std::shared_ptr<const odometry::MatchTarget> SubmapCache::get(const std::vector<odometry::Points2>& points,
+std::shared_ptr<Submap> SubmapCache::get(const std::vector<odometry::Points2>& points,
                                                               const std::vector<Pose2>& T_map_kf,
                                                               std::size_t center) {
   ++clock_;
@@ -43,7 +50,7 @@ std::shared_ptr<const odometry::MatchTarget> SubmapCache::get(const std::vector<
   auto it = entries_.find(center);
   if (it != entries_.end() && same(it->second.T_center_kf, rel)) {
     it->second.last_use = clock_;
-    return it->second.target;
+    return it->second.submap;
   }
   if (entries_.size() >= capacity_ && it == entries_.end()) {
     const auto oldest = std::min_element(entries_.begin(), entries_.end(), [](const auto& a, const auto& b) {
@@ -52,10 +59,11 @@ std::shared_ptr<const odometry::MatchTarget> SubmapCache::get(const std::vector<
     entries_.erase(oldest);
   }
   ++builds_;
-  auto target = std::make_shared<const odometry::MatchTarget>(
+  auto submap = std::make_shared<Submap>();
+  submap->target = std::make_shared<const odometry::MatchTarget>(
       buildSubmap(points, T_map_kf, center, half_width_, voxel_m_), normal_radius_m_);
-  entries_[center] = {std::move(rel), target, clock_};
-  return target;
+  entries_[center] = {std::move(rel), submap, clock_};
+  return submap;
 }
 
 }  // namespace slamnav::slam

@@ -10,6 +10,7 @@
 
 #include "slamnav/common/Pose2.h"
 #include "slamnav/odometry/ScanMatcher.h"
+#include "slamnav/slam/SubmapCache.h"
 
 namespace slamnav::slam {
 
@@ -24,8 +25,7 @@ struct LoopClosureParams {
   double max_correction_per_m = 0.05;     ///< ... growing with the path since the candidate
   double max_correction_deg = 10.0;
   double max_correction_per_m_deg = 0.5;
-  double search_xy_m = 0.5;               ///< multi-start offsets (0 = single start)
-  double search_yaw_deg = 6.0;
+  bool wide_search = true;                ///< branch-and-bound search ([loop_search]) when ICP from the estimate fails
   double max_correspondence_m = 0.6;
 
   template <class V>
@@ -47,10 +47,13 @@ odometry::Points2 buildSubmap(const std::vector<odometry::Points2>& keyframe_poi
                               const std::vector<common::Pose2>& T_map_kf, std::size_t center,
                               std::size_t half_width, double voxel_m);
 
-/// Verify a loop between keyframe `cand` (its submap given) and the current keyframe.
-LoopDecision verifyLoop(const odometry::Points2& current_points_base, const odometry::MatchTarget& submap,
+/// Verify a loop between keyframe `cand` (its submap given) and the current keyframe:
+/// ICP from the estimate, then (when that fails and `wide` is given) a
+/// branch-and-bound search around it refined by the same ICP.
+LoopDecision verifyLoop(const odometry::Points2& current_points_base, Submap& submap,
                         const common::Pose2& T_map_cand, const common::Pose2& T_map_cur, double path_between_m,
-                        const odometry::ScanMatcher& matcher, const LoopClosureParams& params);
+                        const odometry::ScanMatcher& matcher, const odometry::CorrelativeMatcher* wide,
+                        const LoopClosureParams& params);
 
 }  // namespace slamnav::slam
 
@@ -69,8 +72,7 @@ void slamnav::slam::LoopClosureParams::visit(V& v) {
   v.field("max_correction_deg", max_correction_deg, "accept: rotation change vs estimate (base)", config::positive());
   v.field("max_correction_per_m_deg", max_correction_per_m_deg, "... plus this per metre of path",
           config::nonNegative());
-  v.field("search_xy_m", search_xy_m, "multi-start offset in x and y", config::nonNegative());
-  v.field("search_yaw_deg", search_yaw_deg, "multi-start offset in yaw", config::nonNegative());
+  v.field("wide_search", wide_search, "branch-and-bound search ([loop_search]) when ICP from the estimate fails");
   v.field("max_correspondence_m", max_correspondence_m, "pairing distance of the verification match",
           config::positive());
 }

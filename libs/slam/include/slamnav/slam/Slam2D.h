@@ -64,6 +64,7 @@ class Slam2D {
   odometry::LidarOdometry odometry_;
   odometry::KeyframeSelector keyframe_selector_;
   std::unique_ptr<odometry::ScanMatcher> loop_matcher_;
+  std::unique_ptr<odometry::CorrelativeMatcher> wide_matcher_;
   KeyframeGraph2D graph_;
   TrajectoryAssembler assembler_;
   SubmapCache submaps_;

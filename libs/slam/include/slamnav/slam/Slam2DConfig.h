@@ -3,6 +3,7 @@
 #pragma once
 
 #include "slamnav/backend/OptimizerParams.h"
+#include "slamnav/odometry/CorrelativeMatcher.h"
 #include "slamnav/odometry/KeyframeSelector.h"
 #include "slamnav/odometry/LidarOdometry.h"
 #include "slamnav/odometry/MatcherParams.h"
@@ -25,6 +26,7 @@ struct Slam2DConfig {
   LoopCandidateParams loop_candidates;    ///< [loop_candidates]
   LoopClosureParams loop_closure;         ///< [loop_closure]
   odometry::MatcherParams loop_matcher;   ///< [loop_matcher] verification against submaps
+  odometry::WideSearchParams loop_search; ///< [loop_search] branch-and-bound window
   GraphParams graph;                      ///< [graph]
   backend::OptimizerParams optimizer;     ///< [optimizer]
 };
