@@ -1,6 +1,8 @@
 // Costmap + raw-scan contact test for one footprint pose.
 #include "slamnav/control/CollisionChecker.h"
 
+#include "slamnav/planning/SegmentTraversal.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -20,7 +22,7 @@ CollisionChecker::CollisionChecker(const planning::Costmap& costmap, const plann
       polygon_check_cost_(std::abs(costmap.inscribed_radius_m - footprint.inscribedRadius()) < 1e-9 &&
                                   std::abs(costmap.circumscribed_radius_m - footprint.circumscribedRadius()) < 1e-9
                               ? costmap.circumscribed_cost
-                              : std::uint8_t{1}) {
+                              : std::uint8_t{0}) {
   if (scan_points_base.empty()) return;
   Eigen::Vector2d lo = scan_points_base.front(), hi = lo;
   for (const auto& p : scan_points_base) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
@@ -37,15 +39,20 @@ CollisionChecker::CollisionChecker(const planning::Costmap& costmap, const plann
 bool CollisionChecker::costmapCollides(const common::Pose2& T) const {
   const std::uint8_t c = costmap_.costAt(T.translation());
   if (c == cost::kLethal || c == cost::kInscribed) return true;
-  if (footprint_.isCircle() || c < polygon_check_cost_) return false;
-  // Polygon near obstacles: every cell under its edges must be non-lethal.
+  if (footprint_.isCircle()) return false;
+  // Cheap centres are safe unless the polygon could reach past the map border (off-map = contact).
+  const auto& geo = costmap_.geometry;
+  const double border_m = std::min({T.x - geo.origin_x_m, geo.origin_x_m + geo.width * geo.resolution_m - T.x,
+                                    T.y - geo.origin_y_m, geo.origin_y_m + geo.height * geo.resolution_m - T.y});
+  if (polygon_check_cost_ > 0 && c < polygon_check_cost_ && border_m > footprint_.circumscribedRadius()) return false;
+  // Polygon near obstacles: no cell its edges cross may be lethal (exact traversal).
   const auto& v = footprint_.vertices();
-  const double step = 0.5 * costmap_.geometry.resolution_m;
+  const auto& g = costmap_.geometry;
   for (std::size_t i = 0; i < v.size(); ++i) {
-    const Eigen::Vector2d a = T * v[i], b = T * v[(i + 1) % v.size()];
-    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
-    for (int k = 0; k <= n; ++k)
-      if (costmap_.costAt(a + (b - a) * (double(k) / n)) == cost::kLethal) return true;
+    const bool clear = planning::traverseSegment(g, T * v[i], T * v[(i + 1) % v.size()], [&](const Eigen::Vector2i& c, double) {
+      return g.inBounds(c) && costmap_.cells[g.index(c)] != cost::kLethal;
+    });
+    if (!clear) return true;
   }
   return false;
 }

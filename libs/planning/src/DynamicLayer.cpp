@@ -65,7 +65,35 @@ void DynamicLayer::addScan(const LaserScan2& scan) {
     const Eigen::Vector2i hit = geometry_.worldToCell(scan.T_map_laser * (r * dir));
     if (geometry_.inBounds(hit) && !near_static_[geometry_.index(hit)]) echoes.push_back(geometry_.index(hit));
   }
+  clearSeenThrough(scan);
   for (std::size_t i : echoes) mark(i, scan.stamp_s);
+}
+
+// Ray tracing misses marks lying between two beams (beams diverge: at 3 m and
+// 1 deg they are a cell apart). So also project every mark into the scan and
+// clear it when the beams around its bearing all reach beyond it.
+void DynamicLayer::clearSeenThrough(const LaserScan2& scan) {
+  if (scan.ranges_m.empty() || scan.angle_increment_rad == 0) return;
+  const common::Pose2 T_laser_map = scan.T_map_laser.inverse();
+  const double tolerance_m = geometry_.resolution_m * std::sqrt(2.0);
+  const int n = static_cast<int>(scan.ranges_m.size());
+  const auto reach = [&](int k) {  // how far beam k saw free space
+    const double r = scan.ranges_m[k];
+    if (!std::isfinite(r) || r >= scan.range_max_m) return std::isnan(r) ? 0.0 : p_.clear_max_range_m;
+    return r < scan.range_min_m ? 0.0 : std::min(r, p_.clear_max_range_m);
+  };
+  for (std::uint32_t i : marked_) {
+    if (std::isnan(stamp_[i])) continue;
+    const Eigen::Vector2d q = T_laser_map * geometry_.cellCenter({static_cast<int>(i % geometry_.width),
+                                                                  static_cast<int>(i / geometry_.width)});
+    const double r = q.norm();
+    const int k = static_cast<int>(std::lround((std::atan2(q.y(), q.x()) - scan.angle_min_rad) / scan.angle_increment_rad));
+    if (k < 0 || k >= n || r > p_.clear_max_range_m) continue;  // outside the field of view
+    bool seen_through = true;
+    for (int j = std::max(0, k - 1); j <= std::min(n - 1, k + 1) && seen_through; ++j)
+      seen_through = reach(j) > r + tolerance_m;
+    if (seen_through) stamp_[i] = kNotMarked;
+  }
 }
 
 void DynamicLayer::decay(double now_s) {

@@ -29,8 +29,10 @@ Costmap buildStaticCostmap(const OccupancyGrid& grid, const Footprint& footprint
   Costmap out(g, cost::kFree);
   out.inscribed_radius_m = inscribed;
   out.circumscribed_radius_m = footprint.circumscribedRadius();
-  out.circumscribed_cost = std::min<std::uint8_t>(inflationCost(footprint.circumscribedRadius(), inscribed, p),
-                                                  cost::kInscribed);
+  // Distances are between cell centres: allow one cell diagonal of slack.
+  const double slack_m = std::sqrt(2.0) * g.resolution_m;
+  out.circumscribed_cost = std::min<std::uint8_t>(
+      inflationCost(footprint.circumscribedRadius() + slack_m, inscribed, p), cost::kInscribed);
   for (std::size_t i = 0; i < obstacle.size(); ++i) {
     if (grid.cells[i] < 0 && !p.unknown_is_lethal) {
       out.cells[i] = cost::kUnknown;

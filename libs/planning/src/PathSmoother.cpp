@@ -3,47 +3,25 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
+#include "slamnav/planning/SegmentTraversal.h"
 #include "slamnav/planning/TraversalCost.h"
 
 namespace slamnav::planning {
 
 double segmentCost(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Costmap& costmap, double cost_weight,
                    bool allow_unknown) {
-  // Exact traversal of every cell the segment crosses (Amanatides & Woo 1987),
-  // weighting each cell's factor by the length inside it.
+  // Each crossed cell's factor weighted by the length inside it (in cells, as A*).
   const TraversalCost tc(cost_weight, allow_unknown);
   const GridGeometry& g = costmap.geometry;
-  const Eigen::Vector2d pa((a.x() - g.origin_x_m) / g.resolution_m, (a.y() - g.origin_y_m) / g.resolution_m);
-  const Eigen::Vector2d pb((b.x() - g.origin_x_m) / g.resolution_m, (b.y() - g.origin_y_m) / g.resolution_m);
-  const Eigen::Vector2d d = pb - pa;
-  const double len = d.norm();
-  Eigen::Vector2i c(static_cast<int>(std::floor(pa.x())), static_cast<int>(std::floor(pa.y())));
-  const Eigen::Vector2i last(static_cast<int>(std::floor(pb.x())), static_cast<int>(std::floor(pb.y())));
-  const int sx = d.x() > 0 ? 1 : -1, sy = d.y() > 0 ? 1 : -1;
-  const double inf = std::numeric_limits<double>::infinity();
-  const double dtx = d.x() != 0 ? 1.0 / std::abs(d.x()) : inf, dty = d.y() != 0 ? 1.0 / std::abs(d.y()) : inf;
-  double tx = d.x() != 0 ? (sx > 0 ? (c.x() + 1 - pa.x()) : (pa.x() - c.x())) * dtx : inf;
-  double ty = d.y() != 0 ? (sy > 0 ? (c.y() + 1 - pa.y()) : (pa.y() - c.y())) * dty : inf;
-  double t = 0, total = 0;
-  while (true) {
-    if (!g.inBounds(c)) return -1;
+  double total = 0;
+  const bool passable = traverseSegment(g, a, b, [&](const Eigen::Vector2i& c, double len_m) {
+    if (!g.inBounds(c)) return false;
     const double f = tc.factor[costmap.cells[g.index(c)]];
-    if (f < 0) return -1;
-    const double t_next = std::min({tx, ty, 1.0});
-    total += f * (t_next - t) * len;
-    if (c == last || t_next >= 1.0) break;
-    t = t_next;
-    if (tx < ty - 1e-9) c.x() += sx, tx += dtx;
-    else if (ty < tx - 1e-9) c.y() += sy, ty += dty;
-    else {  // exactly through a corner: it touches both side cells, so they must be passable too
-      for (const Eigen::Vector2i& side : {Eigen::Vector2i(c.x() + sx, c.y()), Eigen::Vector2i(c.x(), c.y() + sy)})
-        if (!g.inBounds(side) || tc.factor[costmap.cells[g.index(side)]] < 0) return -1;
-      c.x() += sx, c.y() += sy, tx += dtx, ty += dty;
-    }
-  }
-  return total;
+    total += f * len_m / g.resolution_m;
+    return f >= 0;
+  });
+  return passable ? total : -1.0;
 }
 
 namespace {

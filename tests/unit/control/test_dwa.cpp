@@ -162,3 +162,42 @@ TEST(Dwa, ClosedLoopFollowsAPlannedPathWithoutContact) {
   EXPECT_LE((T.translation() - path.back()).norm(), 0.2) << "stuck at " << T.x << ", " << T.y;
   EXPECT_LT(k * 0.1, 60.0);
 }
+
+TEST(Dwa, PolygonFootprintNeverTouchesAnObstacle) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  const planning::Footprint fp = planning::Footprint::polygon({{0.4, 0.2}, {-0.2, 0.2}, {-0.2, -0.2}, {0.4, -0.2}});
+  planning::InflationParams ip;
+  ip.inflation_radius_m = 0.8;
+  int ok = 0;
+  for (int scene_i = 0; scene_i < 15; ++scene_i) {
+    std::vector<Eigen::Vector4d> boxes;
+    for (int k = 0; k < 14; ++k) {
+      const double x = 1 + 8 * u(rng), y = 1 + 8 * u(rng);
+      boxes.push_back({x, y, x + 0.1 + 0.5 * u(rng), y + 0.1 + 0.5 * u(rng)});
+    }
+    const auto grid = scene::boxes(10, 10, boxes);
+    const planning::Costmap cm = buildStaticCostmap(grid, fp, ip);
+    DwaController dwa({}, {}, fp);
+    for (int trial = 0; trial < 12; ++trial) {
+      const Pose2 T(1 + 8 * u(rng), 1 + 8 * u(rng), 2 * M_PI * u(rng));
+      const Velocity2 current{0.5 * u(rng), 2 * u(rng) - 1};
+      const auto path = scene::line(T.translation(), {9 * u(rng) + 0.5, 9 * u(rng) + 0.5});
+      const ControlResult r = dwa.computeCommand({T, current, path, cm, kNoScan});
+      if (r.status != ControlStatus::Ok) continue;
+      ++ok;
+      for (const Pose2& P : r.best.poses)  // every footprint edge, sampled at 1 cm, on no occupied cell
+        for (std::size_t i = 0; i < 4; ++i) {
+          const Eigen::Vector2d a = P * fp.vertices()[i], b = P * fp.vertices()[(i + 1) % 4];
+          for (int s = 0; s <= 60; ++s) {
+            const Eigen::Vector2i c = grid.geometry.worldToCell(a + (b - a) * (s / 60.0));
+            ASSERT_TRUE(grid.geometry.inBounds(c) && grid.at(c.x(), c.y()) < 50)
+                << "scene " << scene_i << " trial " << trial << " cell " << c.transpose() << " pose " << P.x << " "
+                << P.y << " " << P.yaw << " centre cost " << int(cm.costAt(P.translation())) << " threshold "
+                << int(cm.circumscribed_cost) << " edge cost " << (grid.geometry.inBounds(c) ? int(cm.at(c.x(), c.y())) : -1);
+          }
+        }
+    }
+  }
+  EXPECT_GT(ok, 60);
+}

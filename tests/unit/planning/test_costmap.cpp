@@ -60,7 +60,7 @@ TEST(Inflation, PolygonCircumscribedCost) {
   InflationParams p;
   const Costmap cm = buildStaticCostmap(grid, f, p);
   EXPECT_EQ(cm.inscribed_radius_m, 0.2);
-  EXPECT_EQ(cm.circumscribed_cost, inflationCost(0.5, 0.2, p));
+  EXPECT_EQ(cm.circumscribed_cost, inflationCost(0.5 + std::sqrt(2.0) * 0.05, 0.2, p));
 }
 
 TEST(MrptGridAdapter, RoundTripKeepsOccupancyAndGeometry) {

@@ -145,3 +145,31 @@ TEST(CostmapWindow, CropsAlignedAndPadsWithLethal) {
   shifted.geometry.origin_x_m += 0.01;
   EXPECT_THROW(windowOffset(base.geometry, shifted.geometry), std::invalid_argument);
 }
+
+TEST(DynamicLayer, MovingObstacleLeavesNoTrail) {
+  const Costmap base = staticMap();
+  DynamicLayerParams p;
+  p.decay_time_s = 100.0;  // only clearing may remove the trail
+  DynamicLayer layer(base, p);
+  // A 0.3 m disc crossing a 61-ray fan (+-30 deg) from y = 3.5 to y = 6.5 at x = 4.
+  const auto scanWithDisc = [](double disc_y, double stamp) {
+    LaserScan2 s = ray(0, stamp);
+    s.angle_min_rad = -M_PI / 6, s.angle_increment_rad = M_PI / 180, s.ranges_m.clear();
+    for (int k = 0; k <= 60; ++k) {
+      const double a = s.angle_min_rad + k * s.angle_increment_rad;
+      const Eigen::Vector2d d(std::cos(a), std::sin(a)), c(4.0 - 1.0, disc_y - 5.0);  // disc centre, laser frame
+      const double b = d.dot(c), disc = b * b - c.squaredNorm() + 0.3 * 0.3;
+      s.ranges_m.push_back(disc >= 0 ? static_cast<float>(b - std::sqrt(disc)) : std::numeric_limits<float>::infinity());
+    }
+    return s;
+  };
+  std::size_t peak = 0;
+  for (int k = 0; k <= 30; ++k) {
+    layer.addScan(scanWithDisc(3.5 + 0.1 * k, 0.1 * k));
+    peak = std::max(peak, layer.markCount());
+  }
+  EXPECT_GT(peak, 5u);
+  layer.addScan(scanWithDisc(20.0, 3.2));  // gone: every ray is a no-echo ray through the old positions
+  EXPECT_EQ(layer.markCount(), 0u);
+  EXPECT_EQ(layer.apply(base, 3.2).cells, base.cells);
+}

@@ -48,7 +48,8 @@ class DynamicLayer {
   /// The static costmap defines the geometry and which echoes are "the map".
   DynamicLayer(const Costmap& static_costmap, const DynamicLayerParams& p);
 
-  /// Clear along every ray, then mark the echoes (a ray cannot clear its own echo).
+  /// Clear along every ray and every mark the beams see past, then mark the
+  /// echoes (a scan cannot clear its own echoes).
   void addScan(const LaserScan2& scan);
   /// Drop marks older than decay_time_s at now_s.
   void decay(double now_s);
@@ -64,6 +65,7 @@ class DynamicLayer {
  private:
   void clearRay(const Eigen::Vector2i& from, const Eigen::Vector2i& to, bool include_end);
   void mark(std::size_t index, double stamp_s);
+  void clearSeenThrough(const LaserScan2& scan);
   void addDynamicCost(std::uint8_t& cell, double d_m, double inscribed_m) const;
 
   DynamicLayerParams p_;
