@@ -1,5 +1,6 @@
 #include "MrptIcpSlam.h"
 
+#include <algorithm>
 #include <mrpt/config/CConfigFile.h>
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CActionRobotMovement2D.h>
@@ -12,6 +13,7 @@ namespace slamnav::bench {
 
 struct MrptIcpSlam::Impl {
   mrpt::slam::CMetricMapBuilderICP builder;
+  double last_stamp_s = -1e300;
 };
 
 MrptIcpSlam::MrptIcpSlam() : impl_(new Impl) {
@@ -35,7 +37,10 @@ common::Pose2 MrptIcpSlam::process(const std::vector<float>& ranges_m, double ma
     scan->setScanRange(i, ranges_m[i]);
     scan->setScanRangeValidity(i, ranges_m[i] > 0.1f && ranges_m[i] < max_range_m);
   }
-  scan->timestamp = mrpt::Clock::fromDouble(stamp_s);
+  // Some logs (radish Intel) have stamps going backwards; MRPT's pose
+  // extrapolator warns on every one, so keep them increasing.
+  impl_->last_stamp_s = std::max(stamp_s, impl_->last_stamp_s + 1e-3);
+  scan->timestamp = mrpt::Clock::fromDouble(impl_->last_stamp_s);
   mrpt::obs::CSensoryFrame sf;
   sf.insert(scan);
   mrpt::obs::CActionCollection acts;
