@@ -45,16 +45,6 @@ planning::LaserScan2 simulateScan(const planning::OccupancyGrid& g, const common
   return s;
 }
 
-std::vector<Eigen::Vector2d> scanPointsBase(const planning::LaserScan2& s) {
-  std::vector<Eigen::Vector2d> out;
-  for (std::size_t k = 0; k < s.ranges_m.size(); ++k)
-    if (std::isfinite(s.ranges_m[k])) {
-      const double a = s.angle_min_rad + k * s.angle_increment_rad;
-      out.emplace_back(s.ranges_m[k] * std::cos(a), s.ranges_m[k] * std::sin(a));
-    }
-  return out;
-}
-
 Eigen::Vector2d freeNear(const planning::Costmap& cm, const Eigen::Vector2d& p) {
   const Eigen::Vector2i c = cm.geometry.worldToCell(p);
   for (int r = 0; r < 100; ++r)
@@ -106,7 +96,7 @@ std::string runDwaBench() {
     // The controller's 8 m rolling window (local costmap) every cycle...
     const planning::Costmap cm = layer.apply(extractWindow(base, T.translation(), 8.0), 0.1 * k);
     layer_ms.push_back(cpuMs() - t0);
-    const std::vector<Eigen::Vector2d> pts = scanPointsBase(scan);
+    const std::vector<Eigen::Vector2d> pts = planning::echoPoints(scan, common::Pose2());  // laser at the base origin
     // ...and the whole map at 1 Hz for the blocked-path check and replanning.
     if (k % 10 == 0) {
       const planning::Costmap global = layer.apply(base, 0.1 * k);

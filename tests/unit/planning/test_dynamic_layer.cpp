@@ -173,3 +173,15 @@ TEST(DynamicLayer, MovingObstacleLeavesNoTrail) {
   EXPECT_EQ(layer.markCount(), 0u);
   EXPECT_EQ(layer.apply(base, 3.2).cells, base.cells);
 }
+
+TEST(LaserScan2, EchoPointsSkipInvalidAndNoEcho) {
+  LaserScan2 s;
+  s.angle_min_rad = -M_PI / 2, s.angle_increment_rad = M_PI / 2, s.range_max_m = 5.0, s.range_min_m = 0.1;
+  s.ranges_m = {1.0f, std::numeric_limits<float>::quiet_NaN(), 5.0f, 0.05f};
+  s.ranges_m[2] = 2.0f;  // -90, 0 (NaN), +90 deg, then 180 deg (too short)
+  const auto pts = echoPoints(s, Pose2(0.2, 0.0, 0.0));  // laser 0.2 m ahead of the base
+  ASSERT_EQ(pts.size(), 2u);
+  EXPECT_NEAR(pts[0].x(), 0.2, 1e-12);
+  EXPECT_NEAR(pts[0].y(), -1.0, 1e-12);
+  EXPECT_NEAR(pts[1].y(), 2.0, 1e-12);
+}

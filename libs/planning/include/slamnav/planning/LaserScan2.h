@@ -17,4 +17,8 @@ struct LaserScan2 {
   std::vector<float> ranges_m;     ///< NaN/inf/>= range_max = no echo: clears only
 };
 
+/// Echo points (valid ranges in [range_min, range_max)) in frame f, given the
+/// laser pose in f, e.g. T_base_laser for the controller's raw-scan check.
+std::vector<Eigen::Vector2d> echoPoints(const LaserScan2& scan, const common::Pose2& T_f_laser);
+
 }  // namespace slamnav::planning
