@@ -66,12 +66,16 @@ void writeTrajectoryPlot(const std::string& png_path, const Trajectory& est, con
     est_xy.push_back(alignedPosition(ate, est[p.est]).head<2>());
   }
   std::vector<Eigen::Vector2d> all = gt_xy;
-  all.insert(all.end(), est_xy.begin(), est_xy.end());
+  for (const auto& p : est.poses()) all.push_back(alignedPosition(ate, p).head<2>());
   const Canvas c = fitCanvas(all, options);
   const int width = int((c.hi.x() - c.lo.x()) * c.px_per_m) + 2 * options.margin_px;
   cv::Mat img(c.height, std::max(width, 300), CV_8UC3, cv::Scalar(255, 255, 255));
   for (std::size_t i = 1; i < gt_xy.size(); ++i)
     cv::line(img, c.toPixel(gt_xy[i - 1]), c.toPixel(gt_xy[i]), cv::Scalar(150, 150, 150), 2, cv::LINE_AA);
+  // The whole estimate thin (it may hold far more poses than the ground truth), then the associated ones coloured.
+  for (std::size_t i = 1; i < est.size(); ++i)
+    cv::line(img, c.toPixel(alignedPosition(ate, est[i - 1]).head<2>()), c.toPixel(alignedPosition(ate, est[i]).head<2>()),
+             cv::Scalar(200, 170, 170), 1, cv::LINE_AA);
   const double e_max = ate.translation_m.max;
   for (std::size_t i = 1; i < est_xy.size(); ++i)
     cv::line(img, c.toPixel(est_xy[i - 1]), c.toPixel(est_xy[i]), errorColour(ate.translation_errors_m[i], e_max), 2,
