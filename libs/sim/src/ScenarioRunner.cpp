@@ -44,6 +44,16 @@ std::optional<OptimalPath> referencePath(const WorldMap& world, const Scenario& 
   return total;
 }
 
+// The MRPT clock runs on simulated time for the duration of a run.
+struct SimulatedClock {
+  explicit SimulatedClock(double stamp_s) {
+    mrpt::Clock::setSimulatedTime(mrpt::Clock::fromDouble(stamp_s));
+    mrpt::Clock::setActiveClock(mrpt::Clock::Simulated);
+  }
+  ~SimulatedClock() { mrpt::Clock::setActiveClock(mrpt::Clock::Realtime); }
+  void set(double stamp_s) const { mrpt::Clock::setSimulatedTime(mrpt::Clock::fromDouble(stamp_s)); }
+};
+
 // Everything measured while the run goes on.
 struct RunMeter {
   RunResult result;
@@ -128,41 +138,21 @@ void writeOutputs(const RunOptions& o, const Scenario& s, const WorldMap& world,
 
 }  // namespace
 
-RunResult runScenario(const Scenario& s, const NavigatorFactory& factory, const RunOptions& o) {
-  // 1. The world and its reference path.
-  const WorldMap world = WorldMap::load(s.map_path);
-  RunMeter m;
-  m.result.scenario = s.name;
-  m.result.min_clearance_m = Simulator::kClearanceSearchM;
-  const auto reference = referencePath(world, s);
-  if (reference) {
-    m.result.optimal_length_m = reference->length_m;
-    m.drawing.reference = reference->cells;
-  }
-  for (const auto& g : s.goals()) m.drawing.goals.emplace_back(g.x, g.y);
-  // 2. Simulator, robot interface and the simulated clock.
-  Simulator sim(world, s.robot, s.odometry, s.lidar, s.movingObstacles(), s.T_world_start());
-  SimRobotInterface robot(sim, poseSourceFromName(s.scenario.pose_source), s.localization);
-  if (o.localizer) robot.setLocalizer(o.localizer);
-  mrpt::Clock::setSimulatedTime(mrpt::Clock::fromDouble(sim.stamp()));
-  mrpt::Clock::setActiveClock(mrpt::Clock::Simulated);
-  if (!o.output_dir.empty()) common::ensureDirectory(o.output_dir);
-  std::unique_ptr<RunRecorder> rawlog;
-  if (!o.output_dir.empty() && o.write_rawlog) rawlog = std::make_unique<RunRecorder>(o.output_dir + "/run.rawlog");
-  // 3. The navigator under test.
-  auto nav = factory(robot);
-  m.result.navigator = nav->name();
-  nav->start({s.goals(), &world, s.robot, s.T_world_start()});
-  // 4. Fixed-period loop: sense (cached scan), navigator cycle, physics.
+namespace {
+
+// The fixed-period loop: sense (scan computed once per step), navigator cycle, physics.
+NavStatus drive(const Scenario& s, Simulator& sim, SimRobotInterface& robot, NavigatorUnderTest& nav,
+                RunRecorder* rawlog, RunMeter& m) {
+  const SimulatedClock clock(sim.stamp());
   NavStatus status;
   const double dt = s.scenario.dt_s;
   const double obstacle_snapshot_s = std::max(dt, s.scenario.time_limit_s / 8);
   while (sim.time() < s.scenario.time_limit_s) {
-    mrpt::Clock::setSimulatedTime(mrpt::Clock::fromDouble(sim.stamp()));
+    clock.set(sim.stamp());
     sim.scan();
     if (rawlog) rawlog->record(sim);
     const double t0 = threadCpuMs();
-    status = nav->step();
+    status = nav.step();
     m.cycle(threadCpuMs() - t0);
     if (std::fmod(sim.time() + 1e-9, obstacle_snapshot_s) < dt)
       for (const auto& shape : sim.obstacleShapesNow()) m.drawing.obstacles.push_back(shape);
@@ -170,12 +160,42 @@ RunResult runScenario(const Scenario& s, const NavigatorFactory& factory, const 
     sim.step(dt);
     m.sample(sim, robot, dt);
   }
-  // 5. Judge and write.
+  return status;
+}
+
+}  // namespace
+
+RunResult runScenario(const Scenario& s, const NavigatorFactory& factory, const RunOptions& o) {
+  // 1. The world and its reference path.
+  const WorldMap world = WorldMap::load(s.map_path);
+  RunMeter m;
+  m.result.scenario = s.name;
+  m.result.min_clearance_m = Simulator::kClearanceSearchM;
+  if (const auto reference = referencePath(world, s)) {
+    m.result.optimal_length_m = reference->length_m;
+    m.drawing.reference = reference->cells;
+  }
+  for (const auto& g : s.goals()) m.drawing.goals.emplace_back(g.x, g.y);
+  // 2. Simulator, robot interface, recorder.
+  Simulator sim(world, s.robot, s.odometry, s.lidar, s.movingObstacles(), s.T_world_start());
+  SimRobotInterface robot(sim, poseSourceFromName(s.scenario.pose_source), s.localization);
+  if (o.localizer) robot.setLocalizer(o.localizer);
+  if (!o.output_dir.empty()) common::ensureDirectory(o.output_dir);
+  std::unique_ptr<RunRecorder> rawlog;
+  if (!o.output_dir.empty() && o.write_rawlog) rawlog = std::make_unique<RunRecorder>(o.output_dir + "/run.rawlog");
+  // 3. The navigator under test, then the run.
+  auto nav = factory(robot);
+  m.result.navigator = nav->name();
+  {
+    const SimulatedClock clock(sim.stamp());  // navigators may read the clock while starting
+    nav->start({s.goals(), &world, s.robot, s.T_world_start()});
+  }
+  const NavStatus status = drive(s, sim, robot, *nav, rawlog.get(), m);
+  // 4. Judge and write.
   m.result.time_s = sim.time();
   m.result.cpu_ms_mean = m.result.cycles ? m.cpu_total_ms / m.result.cycles : 0;
   m.result.events = robot.events();
   judge(m.result, status, s, sim);
-  mrpt::Clock::setActiveClock(mrpt::Clock::Realtime);
   if (rawlog) rawlog->commit();
   if (!o.output_dir.empty()) writeOutputs(o, s, world, m);
   return m.result;

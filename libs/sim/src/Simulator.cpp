@@ -27,10 +27,10 @@ Simulator::Simulator(WorldMap world, const RobotParams& robot, const OdometryNoi
       obstacles_(std::move(obstacles)) {}
 
 void Simulator::step(double dt_s) {
-  const double depth_before = staticPenetration();
+  const double depth_before = solidPenetration();
   const DiffDriveRobot before = robot_;
   robot_.step(dt_s);
-  const double depth_after = staticPenetration();
+  const double depth_after = solidPenetration();
   bumped_ = depth_after > 0 && depth_after >= depth_before - 1e-9;
   if (bumped_) {
     robot_ = before;
@@ -40,13 +40,16 @@ void Simulator::step(double dt_s) {
   time_s_ += dt_s;
 }
 
-double Simulator::staticPenetration() const {
+double Simulator::solidPenetration() const {
   const auto& T = robot_.T_world_base();
   const Shape2 body = footprint_.transformed(T.x, T.y, T.yaw);
   const double half_cell = 0.5 * world_.resolution();
   double depth = 0;
   for (const auto& p : world_.occupiedNear(body.center(), body.boundingRadius() + world_.resolution()))
     depth = std::max(depth, half_cell - body.signedDistance(p));
+  for (const auto& o : obstacles_)
+    if (o.solid())
+      if (const auto shape = o.shapeAt(time_s_)) depth = std::max(depth, -body.distanceTo(*shape));
   return depth;
 }
 
@@ -73,20 +76,20 @@ Clearance Simulator::clearance() const {
   const double half_cell = 0.5 * world_.resolution();
   for (const auto& p : world_.occupiedNear(body.center(), body.boundingRadius() + kClearanceSearchM))
     c.static_m = std::min(c.static_m, body.signedDistance(p) - half_cell);
-  if (c.static_m <= 0 || bumped_) {
-    c.in_collision = true;
-    c.touching = "map";
-  }
+  // A blocked step touched the nearest solid thing (map or closed door).
+  double nearest_solid_m = c.static_m;
+  std::string nearest_solid = "map";
   for (const auto& o : obstacles_) {
     const auto s = o.shapeAt(time_s_);
     if (!s) continue;
     const double d = body.distanceTo(*s);
-    if (d < c.dynamic_m) c.dynamic_m = d;
-    if (d <= 0 && !c.in_collision) {
-      c.in_collision = true;
-      c.touching = o.name();
-    }
+    c.dynamic_m = std::min(c.dynamic_m, d);
+    if (o.solid() && d < nearest_solid_m) nearest_solid_m = d, nearest_solid = o.name();
+    if (d <= 0 && c.touching.empty()) c.touching = o.name();
   }
+  if (c.static_m <= 0) c.touching = "map";
+  if (bumped_ && c.touching.empty()) c.touching = nearest_solid;
+  c.in_collision = !c.touching.empty();
   return c;
 }
 

@@ -63,3 +63,18 @@ TEST(Simulator, PolygonFootprintCollidesByItsCorners) {
   Simulator turned(world, robot, {}, {}, {}, {5.3, 5.0, M_PI});  // tail toward the wall, 0.5 m away
   EXPECT_NEAR(turned.clearance().static_m, 0.5, 0.05);
 }
+
+TEST(Simulator, AClosedDoorIsSolid) {
+  const WorldMap world = test::boxWorld(20, 0.05);
+  MovingObstacleParams door;
+  door.type = "door";
+  door.waypoints.clear();
+  door.rect = {6, 0, 6.2, 20};
+  door.appear_s = 1.0;
+  Simulator sim = makeSim(world, {MovingObstacle("door", door)}, {2.0, 5.0, 0});
+  sim.command(1.0, 0);
+  for (int i = 0; i < 200; ++i) sim.step(0.05);
+  EXPECT_LE(sim.robot().T_world_base().x, 6.0 - 0.25 + 1e-9);
+  EXPECT_GT(sim.bumps(), 0);
+  EXPECT_EQ(sim.clearance().touching, "door");
+}

@@ -41,6 +41,8 @@ class MovingObstacle {
   MovingObstacle(std::string name, const MovingObstacleParams& params);
 
   const std::string& name() const { return name_; }
+  /// Doors are solid like walls once closed; pedestrians may walk into the robot.
+  bool solid() const { return params_.type == "door"; }
   /// The obstacle's shape in the world at time t, or nothing when absent.
   std::optional<Shape2> shapeAt(double t_s) const;
 

@@ -52,9 +52,9 @@ class Simulator {
 
   /// Body velocity command, applied from the next step on (clamped to the limits).
   void command(double v_mps, double w_radps) { robot_.command(v_mps, w_radps); }
-  /// Advance by dt. Static obstacles are solid: a step that would push the
-  /// footprint deeper into the map is undone and the robot halts (a bump);
-  /// moving obstacles can overlap the robot (they are counted, not blocked).
+  /// Advance by dt. The map and closed doors are solid: a step that would push
+  /// the footprint deeper into them is undone and the robot halts (a bump);
+  /// pedestrians can overlap the robot (counted as collisions, not blocked).
   void step(double dt_s);
   /// Number of steps blocked by the static map so far.
   int bumps() const { return bumps_; }
@@ -78,7 +78,7 @@ class Simulator {
   DiffDriveRobot robot_;
   Lidar lidar_;
   std::vector<MovingObstacle> obstacles_;
-  double staticPenetration() const;  ///< > 0: how deep the footprint is in the map
+  double solidPenetration() const;  ///< > 0: how deep the footprint is in the map or a door
 
   double time_s_ = 0;
   int bumps_ = 0;
