@@ -180,3 +180,13 @@ TEST(GridSynthetic, OutputSwitchesChooseTheFiles) {
   EXPECT_EQ(names, (std::vector<std::string>{"map.gridmap.gz", "map.png", "map.yaml"}));
   EXPECT_EQ(files.size(), 3u);
 }
+
+TEST(GridSynthetic, NoScansStillWriteValidEmptyMaps) {
+  const auto maps = mapping::buildMaps({}, {}, {});
+  ASSERT_TRUE(maps.grid && maps.points);
+  EXPECT_EQ(maps.points->size(), 0u);
+  EXPECT_EQ(mapping::gridMapStats(*maps.grid).occupied, 0u);
+  const std::string dir = (std::filesystem::temp_directory_path() / "slamnav_map_empty").string();
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(mapping::writeMapOutputs(dir, {}, maps, {}).size(), 6u);
+}

@@ -153,3 +153,23 @@ TEST(PriorMap, ReadsMrptShippedMaps) {
   const auto grid = mapping::buildGridMap(keyframes, {});
   EXPECT_GT(mapping::gridMapStats(*grid).occupied, 500u);
 }
+
+TEST(PriorMap, ReadsPgmAndColourImagesLikeMapServer) {
+  cv::Mat grey(2, 2, CV_8UC1, cv::Scalar(254));
+  grey.at<uchar>(0, 0) = 0;
+  cv::imwrite(dir() + "/m.pgm", grey);
+  std::string y = kGood;
+  y.replace(y.find("image: m.png"), 12, "image: \"m.pgm\"");
+  const auto g = mapping::loadPriorMap(writeYaml("pgm.yaml", y));
+  EXPECT_EQ(g->getSizeX(), 2u);
+  EXPECT_LT(g->getCell(0, 1), 0.1);  // top-left pixel = top row = largest y
+  EXPECT_GT(g->getCell(1, 0), 0.9);
+  cv::Mat colour(2, 2, CV_8UC3, cv::Scalar(254, 254, 254));
+  colour.at<cv::Vec3b>(0, 0) = cv::Vec3b(0, 0, 0);
+  cv::imwrite(dir() + "/c.png", colour);
+  y = kGood;
+  y.replace(y.find("image: m.png"), 12, "image: " + dir() + "/c.png");  // absolute path
+  const auto c = mapping::loadPriorMap(writeYaml("colour.yaml", y));
+  EXPECT_LT(c->getCell(0, 1), 0.1);
+  EXPECT_GT(c->getCell(1, 1), 0.9);
+}
