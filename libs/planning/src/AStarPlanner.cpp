@@ -36,33 +36,61 @@ struct OpenEntry {
 
 // Search state on a grid padded by one impassable cell on every side, so the
 // inner loop needs no bounds checks: padded index = (cy + 1) * (width + 2) + cx + 1.
+// Nothing is cleared or filled per search: a cell's stamp older than this
+// search's "touched" stamp means its factor and g are stale, and its factor is
+// read from the costmap on first touch (a 2000 x 2000 map costs nothing to start).
 struct AStarPlanner::Workspace {
+  static constexpr std::uint32_t kBorder = std::numeric_limits<std::uint32_t>::max();
   // One 16-byte record per cell: a neighbour costs one cache access, not three.
   struct Node {
     double g;
     float factor;         ///< step-cost factor, < 0 impassable
-    std::uint32_t stamp;  ///< == open_stamp: g valid; == open_stamp + 1: closed
+    std::uint32_t stamp;  ///< touched: factor valid; open: g valid too; closed: done; kBorder: padding
   };
   std::vector<Node> nodes;
   std::vector<std::uint8_t> parent_dir;
   detail::BucketQueue<OpenEntry> open_list;
-  std::uint32_t open_stamp = 0;
+  std::uint32_t touched = 0;  ///< this search's stamps: touched, touched + 1 (open), touched + 2 (closed)
   int stride = 0;
+  const std::uint8_t* cells = nullptr;  ///< the costmap being searched
+  const float* lut = nullptr;           ///< its cost -> factor table
 
-  void prepare(const GridGeometry& geo) {
+  void prepare(const Costmap& map, const TraversalCost& tc) {
+    const GridGeometry& geo = map.geometry;
     const std::size_t n = static_cast<std::size_t>(geo.width + 2) * (geo.height + 2);
-    if (nodes.size() != n || stride != geo.width + 2) {
+    if (nodes.size() != n || stride != geo.width + 2 || touched >= kBorder - 8) {
       stride = geo.width + 2;
       nodes.assign(n, Node{0.0, -1.0f, 0}), parent_dir.assign(n, 0);
-      open_stamp = 0;
+      for (int x = 0; x < stride; ++x) nodes[x].stamp = nodes[n - 1 - x].stamp = kBorder;
+      for (int y = 0; y < geo.height + 2; ++y) nodes[y * stride].stamp = nodes[y * stride + stride - 1].stamp = kBorder;
+      touched = 0;
     }
-    if (open_stamp >= std::numeric_limits<std::uint32_t>::max() - 4) {
-      for (Node& nd : nodes) nd.stamp = 0;
-      open_stamp = 0;
-    }
-    open_stamp += 2;
+    touched += 3;
+    cells = map.cells.data(), lut = tc.factor.data();
   }
   std::uint32_t padded(int cx, int cy) const { return static_cast<std::uint32_t>((cy + 1) * stride + cx + 1); }
+
+  /// Inscribed cells within r cells of an inscribed start cost like the dearest
+  /// free cell, so a robot that starts too close to an obstacle can leave.
+  void openEscapeZone(const Costmap& map, const Eigen::Vector2i& start, int r) {
+    const GridGeometry& geo = map.geometry;
+    for (int y = std::max(0, start.y() - r); y <= std::min(geo.height - 1, start.y() + r); ++y)
+      for (int x = std::max(0, start.x() - r); x <= std::min(geo.width - 1, start.x() + r); ++x) {
+        const int dx = x - start.x(), dy = y - start.y();
+        if (map.at(x, y) != cost::kInscribed || dx * dx + dy * dy > r * r) continue;
+        Node& nd = nodes[padded(x, y)];
+        nd.factor = lut[cost::kMaxNonObstacle], nd.stamp = touched;
+      }
+  }
+
+  float factorAt(std::uint32_t i) {
+    Node& nd = nodes[i];
+    if (nd.stamp < touched) {
+      nd.factor = lut[cells[(i / stride - 1) * (stride - 2) + (i % stride - 1)]];
+      nd.stamp = touched;
+    }
+    return nd.factor;
+  }
 };
 
 AStarPlanner::AStarPlanner(const AStarParams& p) : p_(p), ws_(std::make_unique<Workspace>()) {}
@@ -71,28 +99,6 @@ AStarPlanner::AStarPlanner(AStarPlanner&&) noexcept = default;
 AStarPlanner& AStarPlanner::operator=(AStarPlanner&&) noexcept = default;
 
 namespace {
-// Fill the padded factor grid: the traversal LUT plus the escape zone, where
-// inscribed cells around an inscribed start cost like the dearest free cell.
-template <class Node>
-void fillFactors(const Costmap& map, const TraversalCost& tc, const Eigen::Vector2i& start, int escape_r2,
-                 std::vector<Node>& nodes, int stride) {
-  const GridGeometry& geo = map.geometry;
-  const auto& lut = tc.factor;
-  for (int y = 0; y < geo.height; ++y) {
-    const std::uint8_t* row = &map.cells[geo.index(0, y)];
-    Node* out = &nodes[(y + 1) * stride + 1];
-    for (int x = 0; x < geo.width; ++x) out[x].factor = lut[row[x]];
-  }
-  if (escape_r2 < 0) return;
-  const int r = static_cast<int>(std::sqrt(double(escape_r2))) + 1;
-  for (int y = std::max(0, start.y() - r); y <= std::min(geo.height - 1, start.y() + r); ++y)
-    for (int x = std::max(0, start.x() - r); x <= std::min(geo.width - 1, start.x() + r); ++x) {
-      const int dx = x - start.x(), dy = y - start.y();
-      if (map.at(x, y) == cost::kInscribed && dx * dx + dy * dy <= escape_r2)
-        nodes[(y + 1) * stride + x + 1].factor = lut[cost::kMaxNonObstacle];
-    }
-}
-
 PlanResult reconstruct(const Costmap& map, const std::vector<std::uint8_t>& parent_dir, int stride,
                        const Eigen::Vector2i& start, const Eigen::Vector2i& goal) {
   PlanResult r;
@@ -123,8 +129,8 @@ PlanResult AStarPlanner::plan(const Costmap& map, const Eigen::Vector2d& start_m
   const int escape = static_cast<int>(p_.start_escape_radius_m / geo.resolution_m);
 
   Workspace& ws = *ws_;
-  ws.prepare(geo);
-  fillFactors(map, tc, start, start_cost == cost::kInscribed ? escape * escape : -1, ws.nodes, ws.stride);
+  ws.prepare(map, tc);
+  if (start_cost == cost::kInscribed) ws.openEscapeZone(map, start, escape);
   const SearchOutcome out = search(ws.padded(start.x(), start.y()), ws.padded(goal.x(), goal.y()), goal);
   if (out.status != PlanStatus::Success) return fail.status = out.status, fail.expansions = out.expansions, fail;
   PlanResult r = reconstruct(map, ws.parent_dir, ws.stride, start, goal);
@@ -137,13 +143,14 @@ AStarPlanner::SearchOutcome AStarPlanner::search(std::uint32_t s, std::uint32_t 
   Workspace& ws = *ws_;
   using Node = Workspace::Node;
   const int stride = ws.stride;
-  const std::uint32_t open = ws.open_stamp, closed = open + 1;
+  const std::uint32_t open = ws.touched + 1, closed = ws.touched + 2;
   const std::array<int, 8> offset = {1, -1, stride, -stride, stride + 1, stride - 1, -stride + 1, -stride - 1};
   const auto h = [&](std::uint32_t i) {
     return octileDistance(goal.x() + 1 - int(i % stride), goal.y() + 1 - int(i / stride));
   };
   const auto t0 = std::chrono::steady_clock::now();
   auto& nodes = ws.nodes;
+  ws.factorAt(s);
   nodes[s].g = 0, nodes[s].stamp = open;
   // Largest f increase of one step: the dearest diagonal plus the heuristic's change.
   ws.open_list.reset(0.05, kSqrt2 * (1.0 + p_.cost_weight) + kSqrt2);
@@ -161,7 +168,7 @@ AStarPlanner::SearchOutcome AStarPlanner::search(std::uint32_t s, std::uint32_t 
     }
     const double gi = nodes[i].g;
     std::array<float, 8> f;
-    for (int d = 0; d < 8; ++d) f[d] = nodes[i + offset[d]].factor;
+    for (int d = 0; d < 8; ++d) f[d] = ws.factorAt(i + offset[d]);
     // No corner cutting: a diagonal needs both adjacent axis cells passable.
     f[4] = (f[0] < 0 || f[2] < 0) ? -1.0f : f[4];
     f[5] = (f[1] < 0 || f[2] < 0) ? -1.0f : f[5];
