@@ -3,6 +3,14 @@
 // with the wheel-odometry increment as the prior when present and a constant-
 // velocity model otherwise. Directions the scan cannot constrain (corridors)
 // keep the prior. INI section [odometry]; the matcher comes from [matcher].
+//
+// Wiring (values only, no I/O):
+//   LidarOdometry odo(loader.load<OdometryParams>("odometry"), loader.load<MatcherParams>("matcher"));
+//   const auto pts = preprocessScan(toPolarScan(obs), pre);   // or a PolarScan from a CARMEN reader
+//   const OdometryResult r = odo.registerFrame(pts, stamp_s, wheel_T_prev_curr);  // nullopt: no wheels
+//   r.T_odom_base; r.match.information (3x3, body frame) sizes the odometry edge;
+//   KeyframeSelector (section [keyframes]) picks pose-graph nodes; CorrelativeMatcher
+//   (e.g. [loop_search]) verifies loop candidates against a submap MatchTarget.
 #pragma once
 
 #include <memory>
