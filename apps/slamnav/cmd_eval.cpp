@@ -1,5 +1,6 @@
 // slamnav eval: ATE / RPE of an estimated TUM trajectory against a ground truth,
 // and the Kümmerle relations metric against a .relations file.
+#include <filesystem>
 #include <iostream>
 #include <optional>
 
@@ -33,9 +34,14 @@ eval::EvalParams loadParams(const app::Args& args, config::Loader& loader) {
   return params;
 }
 
+// A `slamnav map` output folder stands for its trajectory.tum.
+std::string trajectoryPath(const std::string& path) {
+  return std::filesystem::is_directory(path) ? path + "/trajectory.tum" : path;
+}
+
 int runEval(const app::Args& raw) {
   const auto args = raw.parse({"est", "gt", "relations", "plot", "config", "out", "max-dt", "align", "est-format", "gt-format"}, {"json"});
-  const auto est_path = args.required("est");
+  const auto est_path = trajectoryPath(args.required("est"));
   const auto gt_path = args.option("gt");
   const auto rel_path = args.option("relations");
   if (!gt_path && !rel_path) throw common::UsageError("eval: give --gt, --relations or both");
@@ -75,7 +81,7 @@ int runEval(const app::Args& raw) {
 }  // namespace
 
 SLAMNAV_COMMAND("eval", "trajectory accuracy: ATE, RPE, relations metric",
-                "eval --est EST.tum [--gt GT.tum] [--relations FILE.relations] [--plot out.png] "
+                "eval --est EST.tum|MAP_OUT_DIR [--gt GT.tum] [--relations FILE.relations] [--plot out.png] "
                 "[--est-format|--gt-format tum|xyyaw] [--config eval.ini] [--max-dt S] [--align planar|se3|sim3|none] "
                 "[--out DIR] [--json]",
                 runEval);

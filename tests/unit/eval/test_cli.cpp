@@ -81,6 +81,10 @@ TEST(EvalCli, RelationsOnlyReportsUsedAndMissed) {
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("of 1279 used"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("relations translational error: 0.0"), std::string::npos) << r.out;
+  // A folder stands for its trajectory.tum (what slamnav map writes).
+  const std::string run_dir = tempDir("slamnav_eval_cli_run");
+  std::filesystem::copy_file(radish + "aces.gt.tum", run_dir + "/trajectory.tum");
+  EXPECT_EQ(run("--est " + run_dir + " --gt " + radish + "aces.gt.tum").status, 0);
   std::ifstream errors(dir + "/relation_errors.txt");
   std::string header;
   std::getline(errors, header);
