@@ -34,7 +34,7 @@ RecoveryStep RotateRecovery::step(const common::Pose2& T_map_base, const Velocit
   const double remaining = p_.angle_deg * M_PI / 180.0 - turned_rad_;
   if (std::abs(remaining) <= p_.tolerance_deg * M_PI / 180.0) return {RecoveryStatus::Succeeded, {}};
   if (now_s - start_s_ > p_.time_limit_s) return {RecoveryStatus::TimedOut, {}};
-  const Velocity2 cmd = rotateTowards(remaining, current.w_radps, p_.rotate);
+  const Velocity2 cmd = rotateTowards(remaining, current, p_.rotate);
   if (motionCollides(T_map_base, cmd, p_.check_ahead_s, checker)) return {RecoveryStatus::Blocked, {}};
   return {RecoveryStatus::Running, cmd};
 }

@@ -201,3 +201,35 @@ TEST(Dwa, PolygonFootprintNeverTouchesAnObstacle) {
   }
   EXPECT_GT(ok, 60);
 }
+
+#include "slamnav/control/GoalChecker.h"
+#include "slamnav/control/RotateInPlace.h"
+
+TEST(Dwa, ApproachThenRotateInPlaceReachesTheGoalPose) {
+  const planning::Costmap cm = scene::costmapOf(scene::boxes(8, 4, {}), 0.25);
+  const auto path = scene::line({1, 2}, {6, 2});
+  const Pose2 goal(6, 2, M_PI / 2);  // arrive facing +y: needs the final turn
+  DwaController dwa({}, {}, planning::Footprint::circle(0.25));
+  GoalChecker checker;
+  Pose2 T(1, 2, 0);
+  Velocity2 v;
+  GoalState state = GoalState::Approaching;
+  int k = 0, rotating_cycles = 0;
+  for (; k < 400 && state != GoalState::Reached; ++k) {
+    state = checker.update(T, goal);
+    if (state == GoalState::Approaching) {
+      v = dwa.computeCommand({T, v, path, cm, kNoScan}).cmd;
+    } else if (state == GoalState::RotatingToGoalYaw) {
+      v = rotateTowards(GoalChecker::yawError(T, goal), v, {});
+      ++rotating_cycles;
+    } else {
+      v = {};
+    }
+    T = scene::drive(T, v, 0.1);
+  }
+  ASSERT_EQ(state, GoalState::Reached) << T.x << " " << T.y << " " << T.yaw;
+  EXPECT_LE((T.translation() - goal.translation()).norm(), 0.25 + 0.15);
+  EXPECT_LE(std::abs(GoalChecker::yawError(T, goal)), 10.0 * M_PI / 180);
+  EXPECT_GT(rotating_cycles, 5);
+  EXPECT_LT(k * 0.1, 25.0);
+}

@@ -30,14 +30,15 @@ TEST(GoalChecker, YawErrorWrapsTheShortWay) {
 
 TEST(RotateInPlace, TurnsTheShortWayAndStopsOnTheHeading) {
   RotateParams p;  // 1 rad/s, 2 rad/s^2, period 0.1 s
-  EXPECT_GT(rotateTowards(1.0, 0.0, p).w_radps, 0.0);
-  EXPECT_LT(rotateTowards(-1.0, 0.0, p).w_radps, 0.0);
-  EXPECT_NEAR(rotateTowards(1.0, 0.0, p).w_radps, 0.2, 1e-12);  // acceleration-limited
-  EXPECT_EQ(rotateTowards(1.0, 0.0, p).v_mps, 0.0);
+  EXPECT_GT(rotateTowards(1.0, {}, p).w_radps, 0.0);
+  EXPECT_LT(rotateTowards(-1.0, {}, p).w_radps, 0.0);
+  EXPECT_NEAR(rotateTowards(1.0, {}, p).w_radps, 0.2, 1e-12);  // acceleration-limited
+  EXPECT_EQ(rotateTowards(1.0, {}, p).v_mps, 0.0);
+  EXPECT_NEAR(rotateTowards(1.0, {0.3, 0.0}, p).v_mps, 0.22, 1e-12);  // brakes, does not stop dead
   // Simulated: reaches a 90 deg turn without overshooting more than the tolerance.
   double yaw = 0, w = 0, max_yaw = 0;
   for (int k = 0; k < 100; ++k) {
-    w = rotateTowards(M_PI / 2 - yaw, w, p).w_radps;
+    w = rotateTowards(M_PI / 2 - yaw, {0.0, w}, p).w_radps;
     yaw += w * p.period_s;
     max_yaw = std::max(max_yaw, yaw);
   }
