@@ -29,21 +29,23 @@ std::string statsJson(const ErrorStats& s) {
 }
 }  // namespace
 
+namespace {
+std::string ateText(const AteResult& a) {
+  std::string out = fmt("associated poses: %.0f of %.0f estimated, %.0f ground truth\n", double(a.pairs.size()),
+                        double(a.est_poses), double(a.gt_poses));
+  if (!a.ok()) return out + "ATE: failed: " + toString(a.status) + "\n";
+  out += std::string("ATE alignment: ") + toString(a.alignment) + "\n";
+  out += fmt("ATE RMSE: %.4f m (mean %.4f, median %.4f, max %.4f)\n", a.translation_m.rmse, a.translation_m.mean,
+             a.translation_m.median, a.translation_m.max);
+  out += fmt("ATE rotation RMSE: %.3f deg\n", a.rotation_deg.rmse);
+  return out + fmt("alignment T_gt_est: x %.4f y %.4f yaw %.3f deg", a.T_gt_est.x, a.T_gt_est.y,
+                   a.T_gt_est.yaw * 180 / M_PI) +
+         (std::abs(a.scale - 1.0) > 1e-9 ? fmt(" scale %.5f\n", a.scale) : std::string("\n"));
+}
+}  // namespace
+
 std::string formatText(const EvalReport& r) {
-  std::string out;
-  if (r.ate) {
-    const auto& a = *r.ate;
-    out += fmt("associated poses: %.0f of %.0f estimated, %.0f ground truth\n", double(a.pairs.size()),
-               double(a.est_poses), double(a.gt_poses));
-    if (!a.ok()) return out + "ATE: failed: " + toString(a.status) + "\n";
-    out += std::string("ATE alignment: ") + toString(a.alignment) + "\n";
-    out += fmt("ATE RMSE: %.4f m (mean %.4f, median %.4f, max %.4f)\n", a.translation_m.rmse, a.translation_m.mean,
-               a.translation_m.median, a.translation_m.max);
-    out += fmt("ATE rotation RMSE: %.3f deg\n", a.rotation_deg.rmse);
-    out += fmt("alignment T_gt_est: x %.4f y %.4f yaw %.3f deg", a.T_gt_est.x, a.T_gt_est.y,
-               a.T_gt_est.yaw * 180 / M_PI) +
-           (std::abs(a.scale - 1.0) > 1e-9 ? fmt(" scale %.5f\n", a.scale) : std::string("\n"));
-  }
+  std::string out = r.ate ? ateText(*r.ate) : "";
   for (const auto& e : r.rpe)
     out += "RPE " + e.label() +
            fmt(": trans RMSE %.4f m, rot RMSE %.3f deg (%.0f pairs)", e.translation_m.rmse, e.rotation_deg.rmse,

@@ -72,6 +72,11 @@ TEST(EvalCli, BadInputsFailWithOneClearLine) {
   r = run("--est " + kGt + " --gt " + std::string(SLAMNAV_SHARED_DATASETS) + "/radish/aces.gt.tum");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("too few associated poses"), std::string::npos) << r.out;
+  // ... while the relations are still reported.
+  r = run("--est " + std::string(SLAMNAV_SHARED_DATASETS) + "/radish/aces.gt.tum --gt " + kGt + " --relations " +
+          std::string(SLAMNAV_SHARED_DATASETS) + "/radish/aces.relations");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("relations translational error"), std::string::npos) << r.out;
 }
 
 TEST(EvalCli, RelationsOnlyReportsUsedAndMissed) {
