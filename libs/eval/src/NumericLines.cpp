@@ -2,9 +2,10 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
+#include <zlib.h>
 
+#include "slamnav/common/AtomicFile.h"
 #include "slamnav/common/Error.h"
 
 namespace slamnav::eval::detail {
@@ -12,11 +13,20 @@ namespace slamnav::eval::detail {
 using common::InputError;
 
 std::string readWholeFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, InputError::kNoRecord, "cannot open for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  // zlib reads plain and gzipped files alike.
+  gzFile f = common::fileExists(path) ? gzopen(path.c_str(), "rb") : nullptr;
+  if (!f) throw InputError(path, InputError::kNoRecord, "cannot open for reading");
+  std::string out;
+  char buf[1 << 16];
+  int n = 0;
+  while ((n = gzread(f, buf, sizeof buf)) > 0) out.append(buf, std::size_t(n));
+  int err = Z_OK;
+  const char* msg = gzerror(f, &err);  // Z_BUF_ERROR: the gzip stream was cut
+  const std::string why = msg ? msg : "";
+  gzclose(f);
+  if (n < 0 || err == Z_BUF_ERROR)
+    throw common::TruncatedInputError(path, InputError::kNoRecord, "read failed (" + why + ")");
+  return out;
 }
 
 std::vector<NumericLine> numericLines(const std::string& text, const std::string& name) {

@@ -85,3 +85,22 @@ TEST(PlanarText, ReadsStampXYYawStrictly) {
   }
   EXPECT_THROW(eval::parsePlanarText("1 0 0 0 0\n", "p.txt"), common::InputError);
 }
+
+TEST(Tum, ReadsGzippedFiles) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string plain = (dir / "slamnav_eval_gz.tum").string();
+  eval::Trajectory t;
+  for (int i = 0; i < 1000; ++i) t.appendPlanar(i * 0.1, Pose2(i, -i, 0.001 * i));
+  eval::writeTum(plain, t);
+  ASSERT_EQ(std::system(("gzip -kf " + plain).c_str()), 0);
+  const auto back = eval::readTum(plain + ".gz");
+  ASSERT_EQ(back.size(), 1000u);
+  EXPECT_NEAR(back[999].planar().x, 999, 1e-9);
+  // A cut gzip file is a truncation, not a shorter trajectory.
+  const std::string cut = plain + ".cut.gz";
+  ASSERT_EQ(std::system(("head -c 5000 " + plain + ".gz > " + cut).c_str()), 0);
+  EXPECT_THROW(eval::readTum(cut), common::TruncatedInputError);
+  std::filesystem::remove(cut);
+  std::filesystem::remove(plain);
+  std::filesystem::remove(plain + ".gz");
+}

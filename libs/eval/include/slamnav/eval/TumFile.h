@@ -9,8 +9,8 @@
 
 namespace slamnav::eval {
 
-/// Throws common::InputError naming the file and line for a malformed line,
-/// a non-unit quaternion or a stamp that does not increase.
+/// Plain or gzipped. Throws common::InputError naming the file and line for a
+/// malformed line, a non-unit quaternion or a stamp that does not increase.
 Trajectory readTum(const std::string& path);
 
 /// Parse TUM text; `name` is used in error messages.
