@@ -39,11 +39,18 @@ Row runFile(const std::string& path, double mrpt_cap_s) {
   row.poses = g.variables().size();
   row.edges = g.factors().size();
   row.planar = g.variables().front().kind == backend::VariableKind::Se2;
-  std::fprintf(stderr, "%s: ours...\n", row.name.c_str());
-  row.ours = backend::solvePoseGraph(g, backend::InitParams{}, backend::OptimizerParams{});
+  // Best of `repeats` wall times for every solver alike (the machine is shared);
+  // one run when Ceres needs more than 5 s.
   std::fprintf(stderr, "%s: ceres...\n", row.name.c_str());
   row.ceres = bench::solveWithCeres(g, 100);
+  const int repeats = row.ceres.seconds < 5.0 ? 3 : 1;
+  for (int i = 1; i < repeats; ++i) row.ceres.seconds = std::min(row.ceres.seconds, bench::solveWithCeres(g, 100).seconds);
   row.ceres_chi2 = g.chi2(row.ceres.values);
+  std::fprintf(stderr, "%s: ours...\n", row.name.c_str());
+  row.ours = backend::solvePoseGraph(g, backend::InitParams{}, backend::OptimizerParams{});
+  for (int i = 1; i < repeats; ++i)
+    row.ours.result.seconds = std::min(row.ours.result.seconds,
+                                       backend::solvePoseGraph(g, backend::InitParams{}, backend::OptimizerParams{}).result.seconds);
   backend::PoseGraph chordal = g;
   chordal.setValues(backend::chordalInit(g));
   row.ceres_chordal = bench::solveWithCeres(chordal, 100);
@@ -103,7 +110,9 @@ std::string table(const std::vector<Row>& rows, const IncrementalRow& inc, doubl
        "CHOLMOD in 3D). Ceres: LM, SPARSE_NORMAL_CHOLESKY (SuiteSparse), autodiff, default tolerances, 100 "
        "iterations, from the file's guess; 'Ceres+chordal' starts Ceres from our chordal guess. Times include "
        "initialisation and problem set-up. MRPT: optimize_graph_spa_levmarq, 100 iterations, cap "
-    << fmt("%.0f", cap) << " s.\n\n"
+    << fmt("%.0f", cap)
+    << " s. Times for ours and Ceres are the best of 3 runs (1 run when Ceres takes > 5 s); MRPT runs once in a "
+       "child process. MRPT/ours compares wall times even though MRPT stops at a higher χ².\n\n"
     << "| file | poses / edges | ours χ² | it | s | Ceres χ² | it | s | χ² ours/Ceres | time ours/Ceres | "
        "Ceres+chordal χ² | s | MRPT χ² | MRPT s | MRPT/ours time |\n"
     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";

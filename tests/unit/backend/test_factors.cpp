@@ -6,6 +6,7 @@
 
 #include "TestGraphs.h"
 #include "slamnav/backend/GnssFactor.h"
+#include "slamnav/backend/Optimizer.h"
 
 namespace slamnav::backend {
 namespace {
@@ -116,6 +117,47 @@ TEST(Factors, KeysKeepRobotNamespacesApart) {
   PoseGraph g;
   g.addVariable(Variable::makeSe2(a, 0, 0, 0));
   EXPECT_NO_THROW(g.addVariable(Variable::makeSe2(b, 0, 0, 0)));
+}
+
+}  // namespace
+}  // namespace slamnav::backend
+
+namespace slamnav::backend {
+namespace {
+
+/// An extension-point factor like the IMU ones will be: SE(3) poses plus a
+/// Euclidean velocity, r = v·dt − (t_b − t_a). Only the Factor interface is used.
+class ConstantVelocityFactor : public Factor {
+ public:
+  ConstantVelocityFactor(Key a, Key b, Key v, double dt)
+      : Factor({a, b, v}, Information(Eigen::Matrix3d::Identity() * 100), FactorRole::Imu), dt_(dt) {}
+  const char* typeName() const override { return "CONST_VEL"; }
+  VariableKind expectedKind(std::size_t i) const override { return i == 2 ? VariableKind::Euclidean : VariableKind::Se3; }
+  Residual residual(const VariableRefs& x) const override { return x[2]->vec * dt_ - (x[1]->t - x[0]->t); }
+  void linearize(const VariableRefs& x, Linearization& out) const override {
+    out.r = residual(x);
+    out.J[0].setZero(3, 6);
+    out.J[0].leftCols<3>().setIdentity();
+    out.J[1].setZero(3, 6);
+    out.J[1].leftCols<3>() = -Eigen::Matrix3d::Identity();
+    out.J[2] = Eigen::Matrix3d::Identity() * dt_;
+  }
+
+ private:
+  double dt_;
+};
+
+TEST(Factors, CustomFactorWithEuclideanVariableOptimises) {
+  PoseGraph g;
+  g.addVariable(Variable::makeSe3(Key(0), Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), true));
+  g.addVariable(Variable::makeSe3(Key(1), Eigen::Vector3d(2, 0, 0), Eigen::Quaterniond::Identity(), true));
+  g.addVariable(Variable::makeEuclidean(Key(0, 'v'), Eigen::Vector3d::Zero()));
+  const auto f = std::make_shared<ConstantVelocityFactor>(Key(0), Key(1), Key(0, 'v'), 0.5);
+  EXPECT_LT(jacobianError(*f, {g.variables()[0], g.variables()[1], g.variables()[2]}), 1e-6);
+  g.addFactor(f);
+  const OptimizeResult r = optimize(g, OptimizerParams{});
+  EXPECT_TRUE(converged(r.termination));
+  EXPECT_LT((r.values[2].vec - Eigen::Vector3d(4, 0, 0)).norm(), 1e-9);  // 2 m in 0.5 s
 }
 
 }  // namespace
