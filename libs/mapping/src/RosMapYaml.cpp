@@ -101,10 +101,10 @@ RosMapYaml parseRosMapYaml(const std::string& text, const std::string& name) {
 std::string formatRosMapYaml(const RosMapYaml& y) {
   char buf[512];
   std::snprintf(buf, sizeof buf,
-                "image: %s\nresolution: %.7g\norigin: [%.7g, %.7g, %.7g]\nnegate: %d\n"
+                "image: %s\nmode: %s\nresolution: %.7g\norigin: [%.7g, %.7g, %.7g]\nnegate: %d\n"
                 "occupied_thresh: %.3f\nfree_thresh: %.3f\n",
-                y.image.c_str(), y.resolution, y.origin[0], y.origin[1], y.origin[2], y.negate, y.occupied_thresh,
-                y.free_thresh);
+                y.image.c_str(), y.mode.c_str(), y.resolution, y.origin[0], y.origin[1], y.origin[2], y.negate,
+                y.occupied_thresh, y.free_thresh);
   return buf;
 }
 
