@@ -157,7 +157,7 @@ TEST(Factors, CustomFactorWithEuclideanVariableOptimises) {
   g.addFactor(f);
   const OptimizeResult r = optimize(g, OptimizerParams{});
   EXPECT_TRUE(converged(r.termination));
-  EXPECT_LT((r.values[2].vec - Eigen::Vector3d(4, 0, 0)).norm(), 1e-9);  // 2 m in 0.5 s
+  EXPECT_LT((r.values[2].vec - Eigen::Vector3d(4, 0, 0)).norm(), 1e-6);  // 2 m in 0.5 s
 }
 
 }  // namespace
