@@ -75,6 +75,7 @@ common::Json report(const slam::Slam2D& slam, const RunState& st, const io::Stre
   j["loops_accepted"] = s.loops_accepted;
   j["loops_rejected"] = s.loops_rejected;
   j["optimizations"] = s.optimizations;
+  j["scans_refined"] = s.scans_refined;
   j["final_chi2"] = s.final_chi2;
   j["final_termination"] = s.final_termination;
   j["seconds"] = seconds;

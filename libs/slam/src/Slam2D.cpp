@@ -49,6 +49,10 @@ ScanOutcome Slam2D::addScan(const odometry::PolarScan& scan, const std::optional
     addKeyframe(odo.T_odom_base, points, scan.stamp_s);
     if (config_.loop_closure.enabled) out.loops_accepted = closeLoops(graph_.size() - 1, scan.stamp_s);
   }
+  if (config_.refinement.enabled) {
+    scan_points_.push_back(points);
+    scan_keyframe_.push_back(graph_.size() > 0 ? graph_.size() - 1 : 0);
+  }
   ++stats_.scans;
   return out;
 }
@@ -108,9 +112,20 @@ void Slam2D::finish() {
   std::size_t next = 0;
   for (auto& rec : loops_)
     if (rec.decision.accepted && next < w.size()) rec.final_weight = w[next++];
+  if (config_.refinement.enabled && graph_.size() > 0) {
+    refined_ = assembler_.assemble(graph_.poses());
+    std::vector<Pose2> poses;
+    for (const auto& p : refined_) poses.push_back(p.pose);
+    const RefinementStats r = refineScanPoses(poses, scan_points_, scan_keyframe_, kf_points_, graph_.poses(),
+                                              submaps_, *loop_matcher_, config_.refinement);
+    for (std::size_t i = 0; i < poses.size(); ++i) refined_[i].pose = poses[i];
+    stats_.scans_refined = r.refined;
+  }
 }
 
-std::vector<StampedPose2> Slam2D::trajectory() const { return assembler_.assemble(graph_.poses()); }
+std::vector<StampedPose2> Slam2D::trajectory() const {
+  return refined_.empty() ? assembler_.assemble(graph_.poses()) : refined_;
+}
 
 std::vector<StampedPose2> Slam2D::keyframes() const {
   std::vector<StampedPose2> out;

@@ -6,8 +6,12 @@ namespace slamnav::slam {
 
 Slam2DConfig loadSlam2DConfig(config::Loader& loader) {
   Slam2DConfig c;
+  // Point-to-point scan-to-map odometry is the robust choice measured on the
+  // radish logs (point-to-line lost its heading at the start of ACES).
+  odometry::MatcherParams front_end;
+  front_end.method = "icp_point_to_point";
   c.preprocess = loader.load<odometry::PreprocessParams>("preprocess");
-  c.matcher = loader.load<odometry::MatcherParams>("matcher");
+  c.matcher = loader.load<odometry::MatcherParams>("matcher", front_end);
   c.odometry = loader.load<odometry::OdometryParams>("odometry");
   c.keyframes = loader.load<odometry::KeyframeParams>("keyframes");
   c.loop_candidates = loader.load<LoopCandidateParams>("loop_candidates");
@@ -19,6 +23,7 @@ Slam2DConfig loadSlam2DConfig(config::Loader& loader) {
   c.loop_search = loader.load<odometry::WideSearchParams>("loop_search");
   c.graph = loader.load<GraphParams>("graph");
   c.optimizer = loader.load<backend::OptimizerParams>("optimizer");
+  c.refinement = loader.load<RefinementParams>("refinement");
   return c;
 }
 

@@ -33,6 +33,7 @@ struct ScanOutcome {
 struct Slam2DStats {
   std::size_t scans = 0, keyframes = 0, registration_failures = 0;
   std::size_t loop_candidates = 0, loops_accepted = 0, loops_rejected = 0, optimizations = 0;
+  std::size_t scans_refined = 0;
   double final_chi2 = 0;
   std::string final_termination;
 };
@@ -46,7 +47,7 @@ class Slam2D {
   /// Final batch solve over every keyframe and loop.
   void finish();
 
-  std::vector<StampedPose2> trajectory() const;  ///< every scan, map frame
+  std::vector<StampedPose2> trajectory() const;  ///< every scan, map frame (refined after finish())
   std::vector<StampedPose2> keyframes() const;
   const std::vector<LoopRecord>& loops() const { return loops_; }
   const KeyframeGraph2D& graph() const { return graph_; }
@@ -73,6 +74,9 @@ class Slam2D {
   std::vector<double> kf_path_m_, kf_stamps_;
   std::vector<std::size_t> kf_scans_;
   std::vector<LoopRecord> loops_;
+  std::vector<odometry::Points2> scan_points_;  ///< every scan, for the final refinement
+  std::vector<std::size_t> scan_keyframe_;      ///< keyframe whose submap refines each scan
+  std::vector<StampedPose2> refined_;           ///< set by finish() when refinement is on
   std::optional<common::Pose2> last_wheel_, last_pose_;
   double last_stamp_s_ = 0, path_m_ = 0;
   std::size_t pending_loops_ = 0;

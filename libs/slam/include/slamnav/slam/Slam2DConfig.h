@@ -11,6 +11,7 @@
 #include "slamnav/slam/KeyframeGraph2D.h"
 #include "slamnav/slam/LoopCandidates.h"
 #include "slamnav/slam/LoopClosure.h"
+#include "slamnav/slam/ScanRefinement.h"
 
 namespace slamnav::config {
 class Loader;
@@ -29,6 +30,7 @@ struct Slam2DConfig {
   odometry::WideSearchParams loop_search; ///< [loop_search] branch-and-bound window
   GraphParams graph;                      ///< [graph]
   backend::OptimizerParams optimizer;     ///< [optimizer]
+  RefinementParams refinement;            ///< [refinement]
 };
 
 /// Read every section of the pipeline (defaults for absent ones).

@@ -1,0 +1,50 @@
+// Final per-scan refinement: once the graph is solved, every scan is matched
+// against the (now consistent) submap of the keyframes around it, starting from
+// its interpolated pose, so neighbouring scans agree with the same map rather
+// than each inheriting front-end drift between keyframes. Gated: a scan keeps
+// its interpolated pose when the match is poor, degenerate or moves it too far.
+#pragma once
+
+#include <vector>
+
+#include "slamnav/common/Pose2.h"
+#include "slamnav/config/Field.h"
+#include "slamnav/odometry/ScanMatcher.h"
+#include "slamnav/slam/SubmapCache.h"
+
+namespace slamnav::slam {
+
+/// Section [refinement].
+struct RefinementParams {
+  bool enabled = true;
+  double max_correction_m = 0.3;
+  double max_correction_deg = 3.0;
+  double min_overlap = 0.6;
+  double max_fitness_m = 0.08;
+  double max_correspondence_m = 0.3;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("enabled", enabled, "refine every scan against the final submaps");
+    v.field("max_correction_m", max_correction_m, "keep the interpolated pose beyond this change", config::positive());
+    v.field("max_correction_deg", max_correction_deg, "... or this turn", config::positive());
+    v.field("min_overlap", min_overlap, "accept: inlier fraction at least", config::between(0, 1));
+    v.field("max_fitness_m", max_fitness_m, "accept: inlier RMS at most", config::positive());
+    v.field("max_correspondence_m", max_correspondence_m, "pairing distance", config::positive());
+  }
+  void validate() const {}
+};
+
+struct RefinementStats {
+  std::size_t refined = 0, kept = 0;
+};
+
+/// `T_map_scan[i]` (interpolated) refined in place; `scan_keyframe[i]` is the keyframe
+/// whose submap scan i is matched against.
+RefinementStats refineScanPoses(std::vector<common::Pose2>& T_map_scan, const std::vector<odometry::Points2>& scan_points,
+                                const std::vector<std::size_t>& scan_keyframe,
+                                const std::vector<odometry::Points2>& keyframe_points,
+                                const std::vector<common::Pose2>& T_map_kf, SubmapCache& submaps,
+                                const odometry::ScanMatcher& matcher, const RefinementParams& params);
+
+}  // namespace slamnav::slam

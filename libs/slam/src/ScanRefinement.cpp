@@ -1,0 +1,34 @@
+#include "slamnav/slam/ScanRefinement.h"
+
+#include <cmath>
+
+namespace slamnav::slam {
+
+using common::Pose2;
+
+RefinementStats refineScanPoses(std::vector<Pose2>& T_map_scan, const std::vector<odometry::Points2>& scan_points,
+                                const std::vector<std::size_t>& scan_keyframe,
+                                const std::vector<odometry::Points2>& kf_points, const std::vector<Pose2>& T_map_kf,
+                                SubmapCache& submaps, const odometry::ScanMatcher& matcher,
+                                const RefinementParams& p) {
+  RefinementStats stats;
+  for (std::size_t i = 0; i < T_map_scan.size(); ++i) {
+    const std::size_t k = scan_keyframe[i];
+    const auto submap = submaps.get(kf_points, T_map_kf, k);
+    const Pose2 guess = T_map_kf[k].inverse() * T_map_scan[i];
+    const odometry::MatchResult m = matcher.match(scan_points[i], *submap->target, guess, p.max_correspondence_m);
+    const Pose2 corr = guess.inverse() * m.T_target_source;
+    const bool good = m.success() && m.degenerate_dims == 0 && m.overlap >= p.min_overlap &&
+                      m.fitness_m <= p.max_fitness_m && std::hypot(corr.x, corr.y) <= p.max_correction_m &&
+                      std::abs(corr.yaw) * 180.0 / M_PI <= p.max_correction_deg;
+    if (good) {
+      T_map_scan[i] = T_map_kf[k] * m.T_target_source;
+      ++stats.refined;
+    } else {
+      ++stats.kept;
+    }
+  }
+  return stats;
+}
+
+}  // namespace slamnav::slam
