@@ -27,21 +27,36 @@ Simulator::Simulator(WorldMap world, const RobotParams& robot, const OdometryNoi
       obstacles_(std::move(obstacles)) {}
 
 void Simulator::step(double dt_s) {
-  const double depth_before = solidPenetration();
+  const double depth_before = solidPenetration(robot_.T_world_base());
+  const auto blocked = [&](const DiffDriveRobot& r) {
+    const double depth = solidPenetration(r.T_world_base());
+    return depth > 0 && depth >= depth_before - 1e-9;
+  };
   const DiffDriveRobot before = robot_;
   robot_.step(dt_s);
-  const double depth_after = solidPenetration();
-  bumped_ = depth_after > 0 && depth_after >= depth_before - 1e-9;
+  bumped_ = blocked(robot_);
   if (bumped_) {
+    // Move up to the contact (bisection on the fraction of the step), then halt.
     robot_ = before;
+    double lo = 0, hi = 1;
+    for (int i = 0; i < 8; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      DiffDriveRobot trial = before;
+      trial.step(mid * dt_s);
+      if (blocked(trial)) {
+        hi = mid;
+      } else {
+        lo = mid;
+        robot_ = trial;
+      }
+    }
     robot_.halt();
     ++bumps_;
   }
   time_s_ += dt_s;
 }
 
-double Simulator::solidPenetration() const {
-  const auto& T = robot_.T_world_base();
+double Simulator::solidPenetration(const common::Pose2& T) const {
   const Shape2 body = footprint_.transformed(T.x, T.y, T.yaw);
   const double half_cell = 0.5 * world_.resolution();
   double depth = 0;

@@ -71,11 +71,17 @@ std::string table(const std::vector<std::string>& rows, const std::vector<Conten
                   const std::vector<int>& successes, size_t n_scenarios) {
   std::ostringstream o;
   o << "## Navigation: scenario suite in the 2D simulator\n\n"
-    << "Reproduce: `build/bin/bench_navigation` (all `scenarios/*.ini`; outputs in `bench-navigation-out/`).\n"
+    << "Reproduce: `cd build && bin/bench_navigation` (all `scenarios/*.ini`, ~1 min; per run `run.rawlog`, "
+       "`path.png`, `metrics.json`, `effective.ini` in `build/bench-navigation-out/<scenario>/<navigator>/`).\n"
+    << "Peer: MRPT 2.5.8 `CReactiveNavigationSystem` with MRPT's own `reactive2d_config.ini` (holonomic method "
+       "CHolonomicFullEval, its default), robot limits from the scenario, footprint given to MRPT as a polygon "
+       "(its diff-drive PTGs ignore a circular radius) grown by a 3 cm margin; `+ PlannerSimple2D`: MRPT's "
+       "wavefront planner on the prior map, planned once at the start, its path sent as skippable waypoints.\n"
     << "Simulated time at the scenario's fixed period; differential-drive robot with acceleration limits, "
        "odometry noise, lidar with range noise, moving obstacles in the scan. Optimal length: exact 8-connected "
-       "grid Dijkstra on the map inflated by the robot radius (a grid path, so a smooth path can be a few % "
-       "shorter). Clearance: footprint to the nearest occupied cell or moving obstacle, capped at 2 m. CPU: "
+       "grid Dijkstra on the map inflated by the robot radius, pulled taut by line-of-sight shortcuts (ratios "
+       "slightly below 1 are possible: the robot may cut closer than the inflated grid allows). Collisions: "
+       "separate contact episodes (map and closed doors are solid, the robot halts on contact). Clearance: footprint to the nearest occupied cell or moving obstacle, capped at 2 m. CPU: "
        "navigator cycle, mean / max ms.\n\n"
     << "| navigator | scenarios as expected |\n|---|---|\n";
   for (size_t i = 0; i < contenders.size(); ++i)

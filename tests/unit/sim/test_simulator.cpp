@@ -24,11 +24,11 @@ TEST(Simulator, ClearanceToAWallAndCollisionWhenDrivenIntoIt) {
   while (sim.time() < 4.0 && !sim.clearance().in_collision) sim.step(0.05);
   ASSERT_TRUE(sim.clearance().in_collision);
   EXPECT_EQ(sim.clearance().touching, "map");
-  EXPECT_NEAR(sim.robot().T_world_base().x, 6.0 - 0.25, 0.08);
+  EXPECT_NEAR(sim.robot().T_world_base().x, 6.0 - 0.25, 0.01);
   // Walls are solid: pushing on does not move the robot into the wall.
   const double x_contact = sim.robot().T_world_base().x;
   for (int i = 0; i < 20; ++i) sim.step(0.05);
-  EXPECT_LE(sim.robot().T_world_base().x, 6.0 - 0.25 + 1e-9);  // creeps at most to touching
+  EXPECT_LE(sim.robot().T_world_base().x, 6.0 - 0.25 + 0.005);  // creeps at most to touching
   EXPECT_GE(sim.bumps(), 15);
   EXPECT_GT(sim.clearance().static_m, -0.06);
   // Backing away is allowed.

@@ -78,7 +78,8 @@ class Simulator {
   DiffDriveRobot robot_;
   Lidar lidar_;
   std::vector<MovingObstacle> obstacles_;
-  double solidPenetration() const;  ///< > 0: how deep the footprint is in the map or a door
+  /// > 0: how deep the footprint at T_world_base is in the map or a closed door.
+  double solidPenetration(const common::Pose2& T_world_base) const;
 
   double time_s_ = 0;
   int bumps_ = 0;
