@@ -103,7 +103,7 @@ std::string runPlannerBench(const std::vector<NamedMap>& maps, double robot_radi
       md << "| " << m.name << " | " << q << " | " << fmt("%.1f", r.ours_ms) << " | " << fmt("%.1f", r.smooth_ms)
          << " | " << fmt("%.1f", r.mrpt_ms) << (r.mrpt_found ? "" : " (not found)") << " | "
          << fmt("%.1f×", r.mrpt_ms / (r.ours_ms + r.smooth_ms)) << " | " << r.expansions << " | "
-         << fmt("%.3f", r.ours_len / r.ref_len) << " | " << fmt("%.3f", r.mrpt_len / r.ref_len) << " | "
+         << fmt("%.3f", r.ours_len / r.ref_len) << " | " << (r.mrpt_found ? fmt("%.3f", r.mrpt_len / r.ref_len) : "—") << " | "
          << fmt("%.1f", r.ref_len) << " |\n";
     }
     md << "| " << m.name << " | **sum over the " << both << " queries both solved** | " << fmt("%.0f", sum_ours)

@@ -90,6 +90,11 @@ int main(int argc, char** argv) {
         "`maps/office_maze_2000.png`); Malaga is `2006-MalagaCampus.gridmap.gz` from mrpt-common, queries drawn\n"
         "from a fixed pseudo-random sequence among far-apart reachable pairs.\n\n";
   md << bench::runPlannerBench({officeMap(), malagaMap()}, kRobotRadius) << "\n";
+  md << "Reading it: PlannerSimple2D is a bidirectional wavefront updated in place during raster sweeps, so in\n"
+        "open space a wave crosses the map in a few sweeps, while every door of a maze costs it more sweeps; it\n"
+        "is not exact (its path lengths are 3–53 % over the optimum) and it grows obstacles by a square\n"
+        "ceil(r / resolution), which closed Malaga query 3. Our A* is exact on its cost model (unit test against\n"
+        "Dijkstra) and cost-aware; on the mostly-open, mostly-unknown Malaga map it is slower on 2 of 4 queries.\n\n";
   md << bench::runDwaBench() << "\n";
   std::printf("%s", md.str().c_str());
   if (write) common::replaceMarkedSection(std::string(SLAMNAV_SOURCE_DIR) + "/docs/benchmarks.md", "planning", md.str());
