@@ -12,11 +12,25 @@ KeyframeParams mapUpdateRule(const OdometryParams& p) {
   return k;
 }
 common::Pose2 scaled(const common::Pose2& d, double s) { return {s * d.x, s * d.y, s * d.yaw}; }
+WideSearchParams recoveryWindow(const OdometryParams& p) {
+  WideSearchParams w;
+  w.linear_window_m = p.recovery_linear_window_m;
+  w.angular_window_deg = p.recovery_angular_window_deg;
+  w.levels = 5;
+  w.min_score = 0.0;
+  return w;
+}
+bool better(const MatchResult& a, const MatchResult& b) {
+  if (a.success() != b.success()) return a.success();
+  // Clearly better only: a retry that merely ties keeps the prior's basin.
+  return a.overlap > b.overlap + 0.05 || (a.overlap > b.overlap - 0.01 && a.fitness_m < 0.8 * b.fitness_m);
+}
 }  // namespace
 
 LidarOdometry::LidarOdometry(const OdometryParams& params, const MatcherParams& matcher)
     : params_(params),
       matcher_(makeScanMatcher(matcher)),
+      recovery_(recoveryWindow(params), matcher),
       threshold_(params.initial_threshold_m, params.min_threshold_m, params.max_threshold_m,
                  params.threshold_range_m, params.min_motion_m),
       map_updates_(mapUpdateRule(params)),
@@ -42,6 +56,23 @@ void LidarOdometry::advance(const common::Pose2& T_new, double stamp_s) {
   last_stamp_s_ = stamp_s;
 }
 
+MatchResult LidarOdometry::registerScan(const Points2& points_base, const common::Pose2& prior, double pairing_m,
+                                        bool& recovered) const {
+  const MatchTarget& map = *local_map_.target();
+  MatchResult r = matcher_->match(points_base, map, prior, pairing_m);
+  recovered = false;
+  if (params_.recovery_overlap <= 0 || (r.success() && r.overlap >= params_.recovery_overlap)) return r;
+  // Poor fit: the prior may be outside the basin. Retry from the best pose of
+  // a correlative search around it; keep whichever fits better.
+  if (!recovery_grid_) recovery_grid_ = std::make_unique<LikelihoodGrid>(recovery_.gridFor(map.points()));
+  const WideSearchResult s = recovery_.search(points_base, *recovery_grid_, prior);
+  if (!s.found) return r;
+  MatchResult retry = matcher_->match(points_base, map, s.T_target_source, pairing_m);
+  if (!better(retry, r)) return r;
+  recovered = true;
+  return retry;
+}
+
 OdometryResult LidarOdometry::registerFrame(const Points2& points_base, double stamp_s,
                                             const std::optional<common::Pose2>& wheel_T_prev_curr) {
   OdometryResult out;
@@ -53,7 +84,7 @@ OdometryResult LidarOdometry::registerFrame(const Points2& points_base, double s
   // 2. Register against the local map within the adaptive pairing distance.
   out.pairing_distance_m = threshold_.pairingDistance();
   if (const MatchTarget* map = local_map_.target()) {
-    out.match = matcher_->match(points_base, *map, pred.T_odom_base, out.pairing_distance_m);
+    out.match = registerScan(points_base, pred.T_odom_base, out.pairing_distance_m, out.recovered);
     out.registered = out.match.success();
     if (out.registered) out.T_odom_base = out.match.T_target_source;
   }
@@ -66,6 +97,7 @@ OdometryResult LidarOdometry::registerFrame(const Points2& points_base, double s
   advance(out.T_odom_base, stamp_s);
   if (map_updates_.update(out.T_odom_base, stamp_s, 0.0) != KeyframeReason::None || local_map_.empty()) {
     local_map_.insert(points_base, out.T_odom_base);
+    recovery_grid_.reset();  // built again on demand for the new map
     out.map_updated = true;
   }
   return out;

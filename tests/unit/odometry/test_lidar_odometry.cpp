@@ -32,6 +32,36 @@ TEST(LidarOdometry, TracksASyntheticPathWithoutWheelOdometry) {
   }
 }
 
+// Slow, well-predicted motion shrinks the pairing distance; then a fast turn
+// with the wheel yaw 20 deg wrong puts the prior outside ICP's basin, and the
+// correlative retry around the prior finds the right pose.
+OdometryResult fastTurnAfterSlowMotion(const OdometryParams& params) {
+  const test::World w = test::room();
+  LidarOdometry odo(params, MatcherParams{});
+  common::Pose2 T(0.0, 0.0, 0.0);
+  const common::Pose2 step(0.1, 0.0, 0.0);
+  for (int i = 0; i < 15; ++i, T = T * step)
+    odo.registerFrame(test::castScan(w, T, 180, M_PI), 0.1 * i, i ? std::optional<common::Pose2>(step) : std::nullopt);
+  const common::Pose2 turn(0.05, 0.0, 35 * M_PI / 180), wheel(0.05, 0.0, 15 * M_PI / 180);
+  return odo.registerFrame(test::castScan(w, T * turn, 180, M_PI), 1.5, wheel);
+}
+
+TEST(LidarOdometry, RecoversFromABadPriorInAFastTurn) {
+  const common::Pose2 truth = common::Pose2(1.5, 0, 0) * common::Pose2(0.05, 0.0, 35 * M_PI / 180);
+  const OdometryResult r = fastTurnAfterSlowMotion(OdometryParams{});
+  ASSERT_TRUE(r.registered) << toString(r.match.status);
+  EXPECT_TRUE(r.recovered);
+  EXPECT_LT(r.pairing_distance_m, 0.5);
+  EXPECT_NEAR(r.T_odom_base.yaw, truth.yaw, 2e-3);
+  EXPECT_NEAR(r.T_odom_base.x, truth.x, 0.01);
+  EXPECT_NEAR(r.T_odom_base.y, truth.y, 0.01);
+  // Without the retry the same frame is lost or wrong.
+  OdometryParams no_retry;
+  no_retry.recovery_overlap = 0;
+  const OdometryResult p = fastTurnAfterSlowMotion(no_retry);
+  EXPECT_TRUE(!p.registered || std::abs(p.T_odom_base.yaw - truth.yaw) > 0.01);
+}
+
 // In a corridor the scan says nothing about forward motion: the wheel prior
 // must carry it, while the scans still fix the lateral offset and heading.
 TEST(LidarOdometry, CorridorFallsBackToTheWheelPriorAlongIt) {

@@ -18,6 +18,7 @@
 #include <string>
 
 #include "slamnav/odometry/AdaptiveThreshold.h"
+#include "slamnav/odometry/CorrelativeMatcher.h"
 #include "slamnav/odometry/KeyframeSelector.h"
 #include "slamnav/odometry/LocalMap.h"
 #include "slamnav/odometry/ScanMatcher.h"
@@ -37,6 +38,11 @@ struct OdometryParams {
   double map_update_distance_m = 0.2;  ///< insert the scan into the local map after this motion
   double map_update_angle_deg = 5.0;   ///< ... or this turn
   bool use_wheel_prior = true;         ///< false: ignore wheel increments, constant velocity
+  /// Recovery: a registration with less overlap than this is retried from the
+  /// best pose of a correlative search around the prior (fast turns, bad priors).
+  double recovery_overlap = 0.8;
+  double recovery_linear_window_m = 0.5;
+  double recovery_angular_window_deg = 20.0;
 
   template <class V>
   void visit(V& v) {
@@ -52,6 +58,11 @@ struct OdometryParams {
     v.field("map_update_distance_m", map_update_distance_m, "map insertion distance", config::nonNegative());
     v.field("map_update_angle_deg", map_update_angle_deg, "map insertion angle", config::nonNegative());
     v.field("use_wheel_prior", use_wheel_prior, "use wheel increments as the prior");
+    v.field("recovery_overlap", recovery_overlap, "retry with a wide search below this overlap (0 = off)",
+            config::between(0, 1));
+    v.field("recovery_linear_window_m", recovery_linear_window_m, "recovery search +- x/y", config::positive());
+    v.field("recovery_angular_window_deg", recovery_angular_window_deg, "recovery search +- yaw",
+            config::positive());
   }
   void validate() const {
     if (max_threshold_m < min_threshold_m) throw config::InvalidParam("max_threshold_m", "must be >= min_threshold_m");
@@ -67,6 +78,7 @@ struct OdometryResult {
   MatchResult match;        ///< of this frame against the local map
   bool registered = false;  ///< the matcher succeeded and its pose was used
   bool map_updated = false;
+  bool recovered = false;  ///< the correlative retry gave the pose
   double pairing_distance_m = 0.0;
 };
 
@@ -89,12 +101,16 @@ class LidarOdometry {
   };
   Prediction predict(double stamp_s, const std::optional<common::Pose2>& wheel_T_prev_curr) const;
   void advance(const common::Pose2& T_new, double stamp_s);
+  MatchResult registerScan(const Points2& points_base, const common::Pose2& prior, double pairing_m,
+                           bool& recovered) const;
 
   OdometryParams params_;
   std::unique_ptr<ScanMatcher> matcher_;
+  CorrelativeMatcher recovery_;
   AdaptiveThreshold threshold_;
   KeyframeSelector map_updates_;
   LocalMap local_map_;
+  mutable std::unique_ptr<LikelihoodGrid> recovery_grid_;  ///< of the current local map, lazily
   common::Pose2 T_odom_base_;
   common::Pose2 last_delta_;  ///< previous frame-to-frame motion (constant-velocity model)
   double last_dt_s_ = 0.0;

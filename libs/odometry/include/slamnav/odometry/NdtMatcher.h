@@ -1,6 +1,8 @@
 // 2D normal-distributions transform (Biber & Strasser, IROS 2003): maximise
 // sum exp(-d^T C^-1 d / 2) over the four cells around each point, solved as
-// iteratively reweighted Gauss-Newton on SE(2).
+// iteratively reweighted Gauss-Newton on SE(2), coarse to fine (2 x cell, then
+// cell). It has no pairing distance: max_correspondence_m is ignored (the cell
+// size sets the basin).
 #pragma once
 
 #include "slamnav/odometry/ScanMatcher.h"
