@@ -111,6 +111,33 @@ std::shared_ptr<const Factor> makeEdge(const EdgeRecord& e, const Information& i
                                                Eigen::Matrix<double, 6, 6>(info), role);
 }
 
+/// Adds every edge record (creating variables that only edges mention), with
+/// the information policy applied; InputError naming file:line otherwise.
+void addEdges(const Records& rec, const std::string& name, const GraphReadParams& params, GraphFile& out) {
+  auto fail = [&](int line, const std::string& problem) {
+    throw common::InputError(name + ":" + std::to_string(line), common::InputError::kNoRecord, problem);
+  };
+  for (const auto& e : rec.edges) {
+    for (auto id : {e.a, e.b})
+      if (!out.graph.has(Key(id)))
+        out.graph.addVariable(e.se3 ? Variable::makeSe3(Key(id), Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity())
+                                    : Variable::makeSe2(Key(id), 0, 0, 0));
+    Information info = upperToInformation(e.m, e.se3 ? 7 : 3, e.se3 ? 6 : 3);
+    const InformationProblem problem = checkInformation(info);
+    if (problem != InformationProblem::None) {
+      if (params.bad_information == "error" || problem == InformationProblem::NotFinite)
+        fail(e.line, std::string("edge ") + std::to_string(e.a) + "-" + std::to_string(e.b) + ": " + describe(problem));
+      info = nearestPositiveDefinite(info, params.repair_min_eigenvalue);
+      out.warnings.push_back(name + ":" + std::to_string(e.line) + ": " + describe(problem) + ", repaired");
+    }
+    try {
+      out.graph.addFactor(makeEdge(e, info), nullptr, "line " + std::to_string(e.line));
+    } catch (const GraphError& err) {
+      fail(e.line, err.what());
+    }
+  }
+}
+
 }  // namespace
 
 GraphFile readGraph(std::istream& in, const std::string& name, const GraphReadParams& params) {
@@ -133,25 +160,7 @@ GraphFile readGraph(std::istream& in, const std::string& name, const GraphReadPa
     if (!out.graph.has(Key(id))) fail(line, "FIX of unknown vertex " + std::to_string(id));
     out.graph.setFixed(Key(id), true);
   }
-  for (const auto& e : rec.edges) {
-    for (auto id : {e.a, e.b})
-      if (!out.graph.has(Key(id)))
-        out.graph.addVariable(e.se3 ? Variable::makeSe3(Key(id), Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity())
-                                    : Variable::makeSe2(Key(id), 0, 0, 0));
-    Information info = upperToInformation(e.m, e.se3 ? 7 : 3, e.se3 ? 6 : 3);
-    const InformationProblem problem = checkInformation(info);
-    if (problem != InformationProblem::None) {
-      if (params.bad_information == "error" || problem == InformationProblem::NotFinite)
-        fail(e.line, std::string("edge ") + std::to_string(e.a) + "-" + std::to_string(e.b) + ": " + describe(problem));
-      info = nearestPositiveDefinite(info, params.repair_min_eigenvalue);
-      out.warnings.push_back(name + ":" + std::to_string(e.line) + ": " + describe(problem) + ", repaired");
-    }
-    try {
-      out.graph.addFactor(makeEdge(e, info), nullptr, "line " + std::to_string(e.line));
-    } catch (const GraphError& err) {
-      fail(e.line, err.what());
-    }
-  }
+  addEdges(rec, name, params, out);
   for (const auto& [tag, s] : rec.skipped)
     out.warnings.push_back(name + ": ignored " + std::to_string(s.first) + " line(s) with unsupported tag " + tag +
                            " (first at line " + std::to_string(s.second) + ")");

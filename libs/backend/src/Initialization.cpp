@@ -132,29 +132,30 @@ std::vector<Variable> spanningTreeInit(const PoseGraph& graph, const std::vector
   return values;
 }
 
-std::vector<Variable> chordalInit(const PoseGraph& graph) {
-  std::vector<Variable> values = graph.variables();
-  const std::vector<Relative> rel = relatives(graph);
-  if (rel.empty()) return values;
-  const int D = values[rel[0].a].kind == VariableKind::Se2 ? 2 : 3;
-  const std::vector<bool> anchor = roots(graph, {});
-  std::vector<bool> in_rel(values.size(), false);
-  for (const auto& e : rel) in_rel[e.a] = in_rel[e.b] = true;
-  std::vector<int> idx(values.size(), -1);
-  int nf = 0;
-  for (std::size_t v = 0; v < values.size(); ++v)
-    if (in_rel[v] && !anchor[v]) idx[v] = nf++;
+namespace {
+
+/// Unknown numbering shared by both chordal stages: anchors (and variables
+/// without relative factors) keep their values.
+struct ChordalProblem {
+  int D = 2, nf = 0;
+  std::vector<int> idx;
+  std::vector<bool> in_rel;
+};
+
+/// Stage 1: rows of R (columns of Y = Rᵀ) satisfy y_b = R_abᵀ y_a; solve, project onto SO(D).
+std::vector<Eigen::MatrixXd> chordalRotations(const std::vector<Variable>& values, const std::vector<Relative>& rel,
+                                              const ChordalProblem& P) {
+  const int D = P.D;
   auto rotOf = [&](int v) -> Eigen::MatrixXd { return values[v].rotation3().topLeftCorner(D, D); };
-  // 1. Rotations: rows of R (columns of Y = Rᵀ) satisfy y_b = R_abᵀ y_a.
   std::vector<Eigen::Triplet<double>> T;
-  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(nf * D, D);
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(P.nf * D, D);
   auto addBlock = [&](int r, int c, const Eigen::MatrixXd& M) {
     for (int i = 0; i < D; ++i)
       for (int j = 0; j < D; ++j) T.emplace_back(r * D + i, c * D + j, M(i, j));
   };
   const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(D, D);
   for (const auto& e : rel) {
-    const int a = idx[e.a], b = idx[e.b];
+    const int a = P.idx[e.a], b = P.idx[e.b];
     const double w = e.w_rot;
     if (a >= 0) addBlock(a, a, w * I);
     if (b >= 0) addBlock(b, b, w * I);
@@ -167,19 +168,24 @@ std::vector<Variable> chordalInit(const PoseGraph& graph) {
       B.middleRows(b * D, D) += w * e.R.transpose() * rotOf(e.a).transpose();
     }
   }
-  const Eigen::MatrixXd Y = solveSpd(T, nf * D, B);
+  const Eigen::MatrixXd Y = solveSpd(T, P.nf * D, B);
   std::vector<Eigen::MatrixXd> R(values.size());
   for (std::size_t v = 0; v < values.size(); ++v)
-    if (in_rel[v])
-      R[v] = idx[v] >= 0 ? projectToRotation(Y.middleRows(idx[v] * D, D).transpose()) : rotOf(static_cast<int>(v));
-  // 2. Translations with rotations fixed: t_b − t_a = R_a t_ab.
-  T.clear();
-  Eigen::MatrixXd Bt = Eigen::MatrixXd::Zero(nf, D);
+    if (P.in_rel[v])
+      R[v] = P.idx[v] >= 0 ? projectToRotation(Y.middleRows(P.idx[v] * D, D).transpose()) : rotOf(static_cast<int>(v));
+  return R;
+}
+
+/// Stage 2: translations with rotations fixed, t_b − t_a = R_a t_ab (a weighted Laplacian system).
+Eigen::MatrixXd chordalTranslations(const std::vector<Variable>& values, const std::vector<Relative>& rel,
+                                    const ChordalProblem& P, const std::vector<Eigen::MatrixXd>& R) {
+  std::vector<Eigen::Triplet<double>> T;
+  Eigen::MatrixXd Bt = Eigen::MatrixXd::Zero(P.nf, P.D);
   auto pos = [&](int v) -> Eigen::VectorXd {
     return values[v].kind == VariableKind::Se2 ? Eigen::VectorXd(values[v].se2.head<2>()) : Eigen::VectorXd(values[v].t);
   };
   for (const auto& e : rel) {
-    const int a = idx[e.a], b = idx[e.b];
+    const int a = P.idx[e.a], b = P.idx[e.b];
     const double w = e.w_trans;
     const Eigen::VectorXd d = R[e.a] * e.t;
     if (a >= 0) T.emplace_back(a, a, w);
@@ -195,12 +201,30 @@ std::vector<Variable> chordalInit(const PoseGraph& graph) {
       Bt.row(b) += w * (pos(e.a) + d).transpose();
     }
   }
-  const Eigen::MatrixXd X = solveSpd(T, nf, Bt);
+  return solveSpd(T, P.nf, Bt);
+}
+
+}  // namespace
+
+std::vector<Variable> chordalInit(const PoseGraph& graph) {
+  std::vector<Variable> values = graph.variables();
+  const std::vector<Relative> rel = relatives(graph);
+  if (rel.empty()) return values;
+  ChordalProblem P;
+  P.D = values[rel[0].a].kind == VariableKind::Se2 ? 2 : 3;
+  const std::vector<bool> anchor = roots(graph, {});
+  P.in_rel.assign(values.size(), false);
+  for (const auto& e : rel) P.in_rel[e.a] = P.in_rel[e.b] = true;
+  P.idx.assign(values.size(), -1);
+  for (std::size_t v = 0; v < values.size(); ++v)
+    if (P.in_rel[v] && !anchor[v]) P.idx[v] = P.nf++;
+  const std::vector<Eigen::MatrixXd> R = chordalRotations(values, rel, P);
+  const Eigen::MatrixXd X = chordalTranslations(values, rel, P, R);
   for (std::size_t v = 0; v < values.size(); ++v) {
-    if (idx[v] < 0) continue;
+    if (P.idx[v] < 0) continue;
     Variable& var = values[v];
-    const Eigen::VectorXd t = X.row(idx[v]).transpose();
-    if (D == 2) var = Variable::makeSe2(var.key, t.x(), t.y(), std::atan2(R[v](1, 0), R[v](0, 0)), var.fixed);
+    const Eigen::VectorXd t = X.row(P.idx[v]).transpose();
+    if (P.D == 2) var = Variable::makeSe2(var.key, t.x(), t.y(), std::atan2(R[v](1, 0), R[v](0, 0)), var.fixed);
     else var = Variable::makeSe3(var.key, t, Eigen::Quaterniond(Eigen::Matrix3d(R[v])), var.fixed);
   }
   return values;

@@ -37,6 +37,7 @@ class CholmodSolver : public LinearSolver {
     c.nmethods = 1;
     c.method[0].ordering = ordering;
     c.postorder = 1;
+    c.print = 0;  // failures are returned (factorize() == false), not printed
   }
   const char* name() const override { return "cholmod"; }
   void analyze(const Eigen::SparseMatrix<double>& H) override { impl_.analyzePattern(H); }
