@@ -66,8 +66,8 @@ struct RunMeter {
     if (!drawing.driven.empty()) result.path_length_m += (T.translation() - drawing.driven.back()).norm();
     drawing.driven.push_back(T.translation());
     drawing.believed.push_back(robot.lastReportedPose().translation());
-    result.max_pose_error_m =
-        std::max(result.max_pose_error_m, (robot.lastReportedPose().translation() - T.translation()).norm());
+    const Eigen::Vector2d pose_error = robot.lastReportedPose().translation() - robot.truthAtLastReport().translation();
+    result.max_pose_error_m = std::max(result.max_pose_error_m, pose_error.norm());
     const Clearance c = sim.clearance();
     result.min_clearance_m = std::min(result.min_clearance_m, c.min());
     if (c.in_collision) {

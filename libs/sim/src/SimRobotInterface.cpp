@@ -41,6 +41,7 @@ bool SimRobotInterface::getCurrentPoseAndSpeeds(mrpt::math::TPose2D& curPose, mr
                                                 mrpt::system::TTimeStamp& timestamp, mrpt::math::TPose2D& curOdometry,
                                                 std::string& frame_id) {
   last_reported_ = reportedPose();
+  truth_at_report_ = sim_.robot().T_world_base();
   curPose = {last_reported_.x, last_reported_.y, last_reported_.yaw};
   // The body twist rotated into the frame of the reported pose.
   const double v = sim_.robot().v();

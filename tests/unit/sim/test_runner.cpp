@@ -63,6 +63,7 @@ TEST(ScenarioRunner, ArrivalIsJudgedOnGroundTruth) {
   EXPECT_NEAR(ok.path_length_m, 10.0, 0.15);
   EXPECT_NEAR(*ok.optimal_length_m, 10.0, 0.1);
   EXPECT_EQ(ok.collisions, 0);
+  EXPECT_NEAR(ok.max_pose_error_m, 0.0, 1e-12);  // pose_source = ground_truth
   const auto early = runScenario(openScenario(), scripted(1.0, 0, 30));  // claims arrival at x = 5
   EXPECT_EQ(early.outcome, "failed");
   EXPECT_NE(early.reason.find("from the goal"), std::string::npos);

@@ -53,6 +53,8 @@ class SimRobotInterface : public mrpt::nav::CRobot2NavInterface {
   const std::vector<NavEvent>& events() const { return events_; }
   /// The pose the navigator was last given (to compare against ground truth).
   const common::Pose2& lastReportedPose() const { return last_reported_; }
+  /// Ground truth at the instant of that report.
+  const common::Pose2& truthAtLastReport() const { return truth_at_report_; }
 
   bool getCurrentPoseAndSpeeds(mrpt::math::TPose2D& curPose, mrpt::math::TTwist2D& curVelGlobal,
                                mrpt::system::TTimeStamp& timestamp, mrpt::math::TPose2D& curOdometry,
@@ -84,7 +86,7 @@ class SimRobotInterface : public mrpt::nav::CRobot2NavInterface {
   std::mt19937 rng_;
   Localizer localizer_;
   std::vector<NavEvent> events_;
-  common::Pose2 last_reported_;
+  common::Pose2 last_reported_, truth_at_report_;
   double nav_time_start_s_ = 0;
 };
 
