@@ -1,0 +1,94 @@
+// Every configuration the project ships loads strictly with the loader of the
+// command it is for (Cartographer's rule: a config test per shipped file).
+// A new ini/*.ini without an entry in kLoaders fails here.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <functional>
+#include <map>
+
+#include "slamnav/backend/OptimizerParams.h"
+#include "slamnav/backend/PoseGraphSolver.h"
+#include "slamnav/backend/RobustParams.h"
+#include "slamnav/backend/GraphFileIo.h"
+#include "slamnav/config/Loader.h"
+#include "slamnav/eval/EvalParams.h"
+#include "slamnav/io/IngestParams.h"
+#include "slamnav/sim/Scenario.h"
+#include "slamnav/slam/MapConfig.h"
+
+namespace fs = std::filesystem;
+using namespace slamnav;
+
+namespace {
+using LoadFn = std::function<void(config::Loader&)>;
+
+const std::map<std::string, LoadFn>& loaders() {
+  static const std::map<std::string, LoadFn> m = {
+      {"slam-2d.ini", [](config::Loader& l) { slam::loadMapConfig(l); }},
+      {"ingest.ini",
+       [](config::Loader& l) {
+         io::loadIngestParams(l);
+         l.finish();
+       }},
+      {"eval.ini",
+       [](config::Loader& l) {
+         l.load<eval::EvalParams>("eval");
+         l.finish();
+       }},
+      {"optimize.ini",
+       [](config::Loader& l) {
+         l.load<backend::GraphReadParams>("input");
+         l.load<backend::InitParams>("initialization");
+         l.load<backend::RobustParams>("robust");
+         l.load<backend::OptimizerParams>("optimizer");
+         l.finish();
+       }},
+  };
+  return m;
+}
+
+std::vector<fs::path> filesIn(const std::string& dir) {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::directory_iterator(std::string(SLAMNAV_SOURCE_DIR) + "/" + dir))
+    if (e.path().extension() == ".ini") out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+}  // namespace
+
+TEST(ShippedConfigs, EveryIniFileLoadsStrictly) {
+  const auto files = filesIn("ini");
+  ASSERT_FALSE(files.empty());
+  for (const auto& f : files) {
+    SCOPED_TRACE(f.string());
+    const auto it = loaders().find(f.filename().string());
+    ASSERT_NE(it, loaders().end()) << f << " has no loader in tests/config (which command reads it?)";
+    config::Loader loader(config::IniFile::load(f.string()));
+    EXPECT_NO_THROW(it->second(loader));
+    // Shipped files list every key: nothing the loader knows is left to a hidden default.
+    for (const auto& sec : loader.effective().sections())
+      for (const auto& e : sec.entries)
+        EXPECT_TRUE(loader.ini().value(sec.name, e.key).has_value())
+            << f.filename() << " lacks [" << sec.name << "] " << e.key;
+  }
+}
+
+TEST(ShippedConfigs, EveryScenarioLoadsStrictly) {
+  const auto files = filesIn("scenarios");
+  EXPECT_GE(files.size(), 12u);
+  for (const auto& f : files) {
+    SCOPED_TRACE(f.string());
+    EXPECT_NO_THROW(sim::loadScenario(f.string(), SLAMNAV_MRPT_DATASETS));
+  }
+}
+
+TEST(ShippedConfigs, AMisspeltKeyInAShippedFileWouldBeCaught) {
+  config::Loader loader(config::IniFile::fromString("[graph]\nloop_kernal = huber\n", "mutated.ini"));
+  try {
+    slam::loadMapConfig(loader);
+    FAIL() << "no error";
+  } catch (const common::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean 'loop_kernel'"), std::string::npos) << e.what();
+  }
+}
