@@ -99,3 +99,29 @@ TEST(Scenario, RosMapYamlIsReadStrictly) {
   EXPECT_TRUE(world.isFree(0, 0));
   EXPECT_NEAR(world.cellCenter(0, 0).x(), 1.05, 1e-6);
 }
+
+#include "slamnav/sim/OptimalPath.h"
+#include "slamnav/sim/Simulator.h"
+
+// Every shipped scenario is what it claims: the start is collision-free, and a
+// path for the robot exists exactly when the scenario expects arrival.
+TEST(Scenario, ShippedScenariosStartFreeAndAreSolvableExactlyWhenExpected) {
+  for (const auto& e : std::filesystem::directory_iterator(std::string(SLAMNAV_SOURCE_DIR) + "/scenarios")) {
+    if (e.path().extension() != ".ini") continue;
+    SCOPED_TRACE(e.path().string());
+    const auto s = sim::loadScenario(e.path().string(), SLAMNAV_MRPT_DATASETS);
+    const auto world = sim::WorldMap::load(s.map_path);
+    const sim::Simulator sim(world, s.robot, s.odometry, s.lidar, s.movingObstacles(), s.T_world_start());
+    EXPECT_FALSE(sim.clearance().in_collision);
+    const auto distance = sim::obstacleDistance(world);
+    const sim::Shape2 body = s.robot.shape();
+    const double radius = body.isCircle() ? body.radius() : -body.signedDistance({0, 0});
+    bool solvable = true;
+    Eigen::Vector2d from = s.T_world_start().translation();
+    for (const auto& g : s.goals()) {
+      solvable = solvable && sim::shortestGridPath(world, distance, radius, from, {g.x, g.y}).has_value();
+      from = {g.x, g.y};
+    }
+    EXPECT_EQ(solvable, s.scenario.expect == "arrive");
+  }
+}
