@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "OfficeMap.h"
+#include "slamnav/control/BackUpRecovery.h"
+#include "slamnav/control/CollisionChecker.h"
 #include "slamnav/control/DwaController.h"
 #include "slamnav/planning/AStarPlanner.h"
 #include "slamnav/planning/CostmapWindow.h"
@@ -59,77 +61,114 @@ double percentile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
   return v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
 }
-}  // namespace
 
-std::string runDwaBench() {
+struct DwaRun {
+  std::vector<double> dwa_ms, layer_ms;
+  std::size_t trajectories = 0, contacts = 0, no_legal = 0, replans = 0, recoveries = 0;
+  bool arrived = false;
+  double seconds = 0;
+};
+
+// Drive from one corner room to the opposite one. The controller checks the true
+// footprint against raw scan points with a 5 cm margin; the planner's costmap is
+// inflated for the inscribed radius + margin + half a cell, so that paths the planner
+// finds are paths the controller accepts (cells are centre-sampled).
+DwaRun driveThroughOffice(const planning::Footprint& fp) {
+  DwaRun run;
   OfficeMapSpec spec;
   spec.cells = 400;
   const planning::OccupancyGrid static_map = makeOfficeMap(spec);
-  // The controller checks the true footprint (r = 0.25 m) against raw scan points with a
-  // 5 cm margin; the costmap is inflated for r + margin + half a cell, so that paths the
-  // planner finds are paths the controller accepts (cells are centre-sampled).
-  const planning::Footprint fp = planning::Footprint::circle(0.25);
-  const planning::Footprint fp_padded = planning::Footprint::circle(0.25 + 0.05 + 0.025);
-  const planning::Costmap base = buildStaticCostmap(static_map, fp_padded, {});
+  const planning::Footprint fp_plan = planning::Footprint::circle(fp.inscribedRadius() + 0.05 + 0.025);
+  const planning::Costmap base = buildStaticCostmap(static_map, fp_plan, {});
   planning::DynamicLayer layer(base, planning::DynamicLayerParams{});
   const Eigen::Vector2d start = freeNear(base, {2.5, 2.5}), goal = freeNear(base, {17.0, 17.0});
   planning::AStarPlanner planner;
   const auto plan = planner.plan(base, start, goal);
-  if (!plan.ok()) return "DWA bench: no path (" + planning::toString(plan.status) + ")\n";
+  if (!plan.ok()) return run;
   std::vector<Eigen::Vector2d> path = planning::smoothPath(plan.points, base, {}).points;
   // A 0.4 m box the static map does not have, on the route 40 % of the way.
   planning::OccupancyGrid world = static_map;
   const Eigen::Vector2i box = world.geometry.worldToCell(path[path.size() * 2 / 5]);
   for (int y = box.y() - 4; y < box.y() + 4; ++y)
     for (int x = box.x() - 4; x < box.x() + 4; ++x) world.at(x, y) = planning::OccupancyGrid::kOccupied;
-  const planning::Costmap truth = buildStaticCostmap(world, fp, {});  // true contact: r = 0.25 m
+  const planning::Costmap truth = buildStaticCostmap(world, fp, {});  // true contact: the real footprint
   control::DwaController dwa({}, {}, fp);
   common::Pose2 T(start.x(), start.y(), 0.0);
   control::Velocity2 v;
-  std::vector<double> dwa_ms, layer_ms;
-  std::size_t trajectories = 0, contacts = 0, no_legal = 0, replans = 0;
-  int k = 0;
+  control::BackUpRecovery backup;
+  bool backing_up = false, force_replan = false;
+  int k = 0, stuck_cycles = 0;
   for (; k < 3000 && (T.translation() - goal).norm() > 0.25; ++k) {
     const planning::LaserScan2 scan = simulateScan(world, T, 0.1 * k);
     double t0 = cpuMs();
     layer.addScan(scan);
     // The controller's 8 m rolling window (local costmap) every cycle...
     const planning::Costmap cm = layer.apply(extractWindow(base, T.translation(), 8.0), 0.1 * k);
-    layer_ms.push_back(cpuMs() - t0);
+    run.layer_ms.push_back(cpuMs() - t0);
     const std::vector<Eigen::Vector2d> pts = planning::echoPoints(scan, common::Pose2());  // laser at the base origin
     // ...and the whole map at 1 Hz for the blocked-path check and replanning.
-    if (k % 10 == 0) {
+    if (k % 10 == 0 || force_replan) {
       const planning::Costmap global = layer.apply(base, 0.1 * k);
       if (planning::isPathBlocked(path, global, control::closestPathIndex(path, T.translation()))) {
         const auto again = planner.plan(global, T.translation(), goal);
-        if (again.ok()) path = planning::smoothPath(again.points, global, {}).points, ++replans;
+        if (again.ok()) path = planning::smoothPath(again.points, global, {}).points, ++run.replans;
       }
+      force_replan = false;
+    }
+    if (backing_up) {  // recovery in progress (what the navigator will do): back up, then replan
+      const control::RecoveryStep step = backup.step(T, v, 0.1 * k, control::CollisionChecker(cm, fp, T, pts, 0.05));
+      v = step.status == control::RecoveryStatus::Running ? step.cmd : control::Velocity2{};
+      backing_up = step.status == control::RecoveryStatus::Running;
+      force_replan = !backing_up;
+      T = control::rollout(T, v, 0.1, 0.1).poses.back();
+      continue;
     }
     t0 = cpuMs();
     const control::ControlResult r = dwa.computeCommand({T, v, path, cm, pts});
-    dwa_ms.push_back(cpuMs() - t0);
-    trajectories += r.evaluated;
-    no_legal += r.status != control::ControlStatus::Ok;
+    run.dwa_ms.push_back(cpuMs() - t0);
+    run.trajectories += r.evaluated;
+    run.no_legal += r.status != control::ControlStatus::Ok;
+    stuck_cycles = r.status == control::ControlStatus::Ok ? 0 : stuck_cycles + 1;
+    if (stuck_cycles >= 10) backup.start(T, 0.1 * k), backing_up = true, stuck_cycles = 0, ++run.recoveries;
     v = r.cmd;
     T = control::rollout(T, v, 0.1, 0.1).poses.back();
-    contacts += truth.costAt(T.translation()) >= planning::cost::kInscribed;
+    run.contacts += control::CollisionChecker(truth, fp, T, {}, 0.0).collides(T);
   }
-  std::ostringstream md;
-  char line[512];
-  md << "### Local controller: DWA cycle (slamnav), closed loop with the dynamic layer\n\n"
-        "20 m × 20 m office (400 × 400 cells), circular robot r = 0.25 m, seed limits (0.5 m/s, 1 rad/s, 0.8 m/s², "
-        "2 rad/s²), 3 s rollouts at 0.1 s, 11 × 22 samples per cycle, 360-beam simulated scan (raw-scan check on every "
-        "rollout pose), a 0.4 m box missing from the static map on the route (seen by the scan → dynamic layer → `isPathBlocked` at 1 Hz → A* replan on the live costmap). The controller works on an 8 m rolling window of the layered costmap. Thread CPU time per cycle; replanning is not in the DWA column.\n\n"
-        "| cycles | rollouts / cycle | DWA mean ms | p50 | p99 | max | local costmap (scan into layer + 8 m window) mean ms | "
-        "cycles without a legal rollout | replans | contacts | arrived |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  run.arrived = (T.translation() - goal).norm() <= 0.25;
+  run.seconds = 0.1 * k;
+  return run;
+}
+
+std::string row(const char* label, const DwaRun& r) {
+  if (r.dwa_ms.empty()) return std::string("| ") + label + " | no path | | | | | | | | | | | |\n";
   double mean = 0, lmean = 0;
-  for (double x : dwa_ms) mean += x / dwa_ms.size();
-  for (double x : layer_ms) lmean += x / layer_ms.size();
-  std::snprintf(line, sizeof line, "| %zu | %zu | %.3f | %.3f | %.3f | %.3f | %.3f | %zu | %zu | %zu | %s in %.1f s |\n",
-                dwa_ms.size(), trajectories / std::max<std::size_t>(1, dwa_ms.size()), mean, percentile(dwa_ms, 0.5),
-                percentile(dwa_ms, 0.99), percentile(dwa_ms, 1.0), lmean, no_legal, replans, contacts,
-                (T.translation() - goal).norm() <= 0.25 ? "yes" : "no", 0.1 * k);
-  md << line;
+  for (double x : r.dwa_ms) mean += x / r.dwa_ms.size();
+  for (double x : r.layer_ms) lmean += x / r.layer_ms.size();
+  char line[512];
+  std::snprintf(line, sizeof line, "| %s | %zu | %zu | %.3f | %.3f | %.3f | %.3f | %.3f | %zu | %zu | %zu | %zu | %s in %.1f s |\n",
+                label, r.dwa_ms.size(), r.trajectories / r.dwa_ms.size(), mean, percentile(r.dwa_ms, 0.5),
+                percentile(r.dwa_ms, 0.99), percentile(r.dwa_ms, 1.0), lmean, r.no_legal, r.recoveries, r.replans, r.contacts,
+                r.arrived ? "yes" : "no", r.seconds);
+  return line;
+}
+}  // namespace
+
+std::string runDwaBench() {
+  std::ostringstream md;
+  md << "### Local controller: DWA cycle (slamnav), closed loop with the dynamic layer\n\n"
+        "20 m × 20 m office (400 × 400 cells), seed limits (0.5 m/s, 1 rad/s, 0.8 m/s², 2 rad/s²), 3 s rollouts at "
+        "0.1 s, 11 × 22 samples per cycle, 360-beam simulated scan (raw-scan check on every rollout pose), a 0.4 m box "
+        "missing from the static map on the route (seen by the scan → dynamic layer → `isPathBlocked` at 1 Hz → A* "
+        "replan on the live costmap). The controller works on an 8 m rolling window of the layered costmap; the "
+        "rectangle exercises the exact polygon-edge checks. Thread CPU time per cycle; replanning is not in the DWA "
+        "column; contacts are counted against the true world with the true footprint. After 10 cycles without a legal "
+        "rollout the loop backs up 0.3 m (`BackUpRecovery`) and replans, as the navigator will.\n\n"
+        "| footprint | cycles | rollouts / cycle | DWA mean ms | p50 | p99 | max | local costmap (scan into layer + 8 m "
+        "window) mean ms | cycles without a legal rollout | back-up recoveries | replans | contacts | arrived |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md << row("circle r 0.25 m", driveThroughOffice(planning::Footprint::circle(0.25)));
+  md << row("rectangle 0.60 × 0.45 m",
+            driveThroughOffice(planning::Footprint::polygon({{0.3, 0.225}, {-0.3, 0.225}, {-0.3, -0.225}, {0.3, -0.225}})));
   return md.str();
 }
 
