@@ -1,8 +1,9 @@
-// bench_navigation [--only NAME] [--out DIR] [--no-docs]: runs every
+// bench_navigation [--only NAME] [--out DIR] [--trials N] [--no-docs]: runs every
 // scenarios/*.ini with each navigator and writes the comparison table into
 // docs/benchmarks.md (section "navigation"). Outputs per run in
 // DIR/<scenario>/<navigator>/: run.rawlog, path.png, metrics.json, effective.ini.
 #include <algorithm>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -26,8 +27,30 @@ struct Contender {
 
 struct Args {
   std::string only, out = "bench-navigation-out";
+  int trials = 3;  ///< runs per scenario with different noise seeds
   bool docs = true;
 };
+
+/// Totals of one navigator over every scenario and trial.
+struct Tally {
+  int runs = 0, expected = 0, arrived = 0, collisions = 0;
+  double ratio_sum = 0, cpu_sum = 0;
+  void add(const sim::RunResult& r) {
+    ++runs;
+    expected += r.expected;
+    collisions += r.collisions;
+    cpu_sum += r.cpu_ms_mean;
+    if (r.arrived() && r.pathRatio()) ++arrived, ratio_sum += *r.pathRatio();
+  }
+};
+
+// Trial k shifts every noise seed by k (same scenario, different noise draws).
+sim::Scenario withTrial(sim::Scenario s, int k) {
+  s.odometry.seed += k;
+  s.lidar.seed += k;
+  s.localization.seed += k;
+  return s;
+}
 
 Args parseArgs(int argc, char** argv) {
   Args a;
@@ -35,8 +58,9 @@ Args parseArgs(int argc, char** argv) {
     const std::string s = argv[i];
     if (s == "--only" && i + 1 < argc) a.only = argv[++i];
     else if (s == "--out" && i + 1 < argc) a.out = argv[++i];
+    else if (s == "--trials" && i + 1 < argc) a.trials = std::max(1, std::atoi(argv[++i]));
     else if (s == "--no-docs") a.docs = false;
-    else throw common::UsageError("usage: bench_navigation [--only NAME] [--out DIR] [--no-docs]");
+    else throw common::UsageError("usage: bench_navigation [--only NAME] [--out DIR] [--trials N] [--no-docs]");
   }
   return a;
 }
@@ -68,10 +92,10 @@ std::string row(const sim::RunResult& r, const sim::Scenario& s) {
 }
 
 std::string table(const std::vector<std::string>& rows, const std::vector<Contender>& contenders,
-                  const std::vector<int>& successes, size_t n_scenarios) {
+                  const std::vector<Tally>& tallies, int trials) {
   std::ostringstream o;
   o << "## Navigation: scenario suite in the 2D simulator\n\n"
-    << "Reproduce: `cd build && bin/bench_navigation` (all `scenarios/*.ini`, ~1 min; per run `run.rawlog`, "
+    << "Reproduce: `cd build && bin/bench_navigation` (all `scenarios/*.ini`, 3 trials, ~2 min; per run `run.rawlog`, "
        "`path.png`, `metrics.json`, `effective.ini` in `build/bench-navigation-out/<scenario>/<navigator>/`).\n"
     << "Peer: MRPT 2.5.8 `CReactiveNavigationSystem` with MRPT's own `reactive2d_config.ini` (holonomic method "
        "CHolonomicFullEval, its default), robot limits from the scenario, footprint given to MRPT as a polygon "
@@ -83,10 +107,17 @@ std::string table(const std::vector<std::string>& rows, const std::vector<Conten
        "slightly below 1 are possible: the robot may cut closer than the inflated grid allows). Collisions: "
        "separate contact episodes (map and closed doors are solid, the robot halts on contact). Clearance: footprint to the nearest occupied cell or moving obstacle, capped at 2 m. CPU: "
        "navigator cycle, mean / max ms.\n\n"
-    << "| navigator | scenarios as expected |\n|---|---|\n";
-  for (size_t i = 0; i < contenders.size(); ++i)
-    o << "| " << contenders[i].key << " | " << successes[i] << " / " << n_scenarios << " |\n";
-  o << "| slamnav navigator | not wired yet (libs/navigation) |\n\n"
+    << "Summary over " << trials << " trials per scenario (trial k adds k to every noise seed); the table "
+       "below shows trial 0.\n\n"
+    << "| navigator | runs as expected | arrived | collisions (episodes) | mean path / optimal (arrived) "
+       "| mean cpu ms/cycle |\n|---|---|---|---|---|---|\n";
+  for (size_t i = 0; i < contenders.size(); ++i) {
+    const Tally& t = tallies[i];
+    o << "| " << contenders[i].key << " | " << t.expected << " / " << t.runs << " | " << t.arrived << " | "
+      << t.collisions << " | " << (t.arrived ? fmt("%.2f", t.ratio_sum / t.arrived) : "–") << " | "
+      << fmt("%.2f", t.runs ? t.cpu_sum / t.runs : 0.0) << " |\n";
+  }
+  o << "| slamnav navigator | not wired yet (libs/navigation) | | | | |\n\n"
     << "| scenario | expect | navigator | as expected | outcome | collisions | time to goal s | path / optimal m "
        "| ratio | min clearance m | cpu ms |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) o << r;
@@ -105,23 +136,24 @@ int main(int argc, char** argv) {
                                                {"mrpt_reactive_planner", sim::mrptReactiveFactory(planned)}};
     common::ensureDirectory(args.out + "/ptg_cache");
     std::vector<std::string> rows;
-    std::vector<int> successes(contenders.size(), 0);
-    const auto files = scenarioFiles(args.only);
-    for (const auto& file : files) {
+    std::vector<Tally> tallies(contenders.size());
+    for (const auto& file : scenarioFiles(args.only)) {
       const auto scenario = sim::loadScenario(file);
-      for (size_t i = 0; i < contenders.size(); ++i) {
-        sim::RunOptions o;
-        o.output_dir = args.out + "/" + scenario.name + "/" + contenders[i].key;
-        const auto r = sim::runScenario(scenario, contenders[i].factory, o);
-        successes[i] += r.expected;
-        rows.push_back(row(r, scenario));
-        std::printf("%s", rows.back().c_str());
-        std::fflush(stdout);
-      }
+      for (int k = 0; k < args.trials; ++k)
+        for (size_t i = 0; i < contenders.size(); ++i) {
+          sim::RunOptions o;  // outputs of trial 0 only
+          if (k == 0) o.output_dir = args.out + "/" + scenario.name + "/" + contenders[i].key;
+          const auto r = sim::runScenario(withTrial(scenario, k), contenders[i].factory, o);
+          tallies[i].add(r);
+          const std::string line = row(r, scenario);
+          if (k == 0) rows.push_back(line);
+          std::printf("trial %d %s", k, line.c_str());
+          std::fflush(stdout);
+        }
     }
     if (args.docs && args.only.empty())
       common::replaceMarkedSection(std::string(SLAMNAV_SOURCE_DIR) + "/docs/benchmarks.md", "navigation",
-                                   table(rows, contenders, successes, files.size()));
+                                   table(rows, contenders, tallies, args.trials));
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_navigation: %s\n", e.what());
