@@ -1,6 +1,7 @@
 #include "slamnav/sim/ScenarioRunner.h"
 
 #include <mrpt/core/Clock.h>
+#include <mrpt/maps/COccupancyGridMap2D.h>
 
 #include <cstdio>
 #include <ctime>
@@ -27,8 +28,23 @@ double threadCpuMs() {
   return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
+// The static map with every door drawn closed: the reference route is the one
+// a robot that knew the doors would close could take.
+WorldMap withClosedDoors(const WorldMap& world, const Scenario& s) {
+  std::shared_ptr<mrpt::maps::COccupancyGridMap2D> grid;
+  for (const auto& [name, p] : s.obstacles) {
+    if (p.type != "door") continue;
+    if (!grid) grid = std::make_shared<mrpt::maps::COccupancyGridMap2D>(world.grid());
+    for (int cy = std::max(0, grid->y2idx(p.rect[1])); cy <= std::min(world.sizeY() - 1, grid->y2idx(p.rect[3])); ++cy)
+      for (int cx = std::max(0, grid->x2idx(p.rect[0])); cx <= std::min(world.sizeX() - 1, grid->x2idx(p.rect[2])); ++cx)
+        grid->setCell(cx, cy, 0.0f);
+  }
+  return grid ? WorldMap(grid) : world;
+}
+
 // Start -> goal 1 -> goal 2 ... on the map inflated by the inscribed radius.
-std::optional<OptimalPath> referencePath(const WorldMap& world, const Scenario& s) {
+std::optional<OptimalPath> referencePath(const WorldMap& static_world, const Scenario& s) {
+  const WorldMap world = withClosedDoors(static_world, s);
   const auto distance = obstacleDistance(world);
   const Shape2 body = s.robot.shape();
   const double radius = body.isCircle() ? body.radius() : -body.signedDistance({0, 0});

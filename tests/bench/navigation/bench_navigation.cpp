@@ -103,7 +103,7 @@ std::string table(const std::vector<std::string>& rows, const std::vector<Conten
        "wavefront planner on the prior map, planned once at the start, its path sent as skippable waypoints.\n"
     << "Simulated time at the scenario's fixed period; differential-drive robot with acceleration limits, "
        "odometry noise, lidar with range noise, moving obstacles in the scan. Optimal length: exact 8-connected "
-       "grid Dijkstra on the map inflated by the robot radius, pulled taut by line-of-sight shortcuts (ratios "
+       "grid Dijkstra on the map inflated by the robot radius, pulled taut by line-of-sight shortcuts, doors drawn closed (ratios "
        "slightly below 1 are possible: the robot may cut closer than the inflated grid allows). Collisions: "
        "separate contact episodes (map and closed doors are solid, the robot halts on contact). Clearance: footprint to the nearest occupied cell or moving obstacle, capped at 2 m. CPU: "
        "navigator cycle, mean / max ms.\n\n"
@@ -132,6 +132,8 @@ int main(int argc, char** argv) {
     sim::MrptReactiveOptions alone, planned;
     alone.ptg_cache_dir = planned.ptg_cache_dir = args.out + "/ptg_cache";
     planned.use_planner = true;
+    // The slamnav navigator (libs/navigation) joins here as one more contender
+    // once it exists: {"slamnav", <factory building it over the robot interface>}.
     const std::vector<Contender> contenders = {{"mrpt_reactive", sim::mrptReactiveFactory(alone)},
                                                {"mrpt_reactive_planner", sim::mrptReactiveFactory(planned)}};
     common::ensureDirectory(args.out + "/ptg_cache");
