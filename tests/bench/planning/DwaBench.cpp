@@ -13,6 +13,7 @@
 #include "slamnav/control/BackUpRecovery.h"
 #include "slamnav/control/CollisionChecker.h"
 #include "slamnav/control/DwaController.h"
+#include "slamnav/control/ProgressChecker.h"
 #include "slamnav/planning/AStarPlanner.h"
 #include "slamnav/planning/CostmapWindow.h"
 #include "slamnav/planning/DynamicLayer.h"
@@ -70,15 +71,15 @@ struct DwaRun {
 };
 
 // Drive from one corner room to the opposite one. The controller checks the true
-// footprint against raw scan points with a 5 cm margin; the planner's costmap is
-// inflated for the inscribed radius + margin + half a cell, so that paths the planner
-// finds are paths the controller accepts (cells are centre-sampled).
+// footprint against raw scan points with a 5 cm margin; the costmap is inflated for
+// the circumscribed radius + margin + half a cell, so that paths the planner finds
+// are paths the controller accepts (cells are centre-sampled).
 DwaRun driveThroughOffice(const planning::Footprint& fp) {
   DwaRun run;
   OfficeMapSpec spec;
   spec.cells = 400;
   const planning::OccupancyGrid static_map = makeOfficeMap(spec);
-  const planning::Footprint fp_plan = planning::Footprint::circle(fp.inscribedRadius() + 0.05 + 0.025);
+  const planning::Footprint fp_plan = planning::Footprint::circle(fp.circumscribedRadius() + 0.05 + 0.025);
   const planning::Costmap base = buildStaticCostmap(static_map, fp_plan, {});
   planning::DynamicLayer layer(base, planning::DynamicLayerParams{});
   const Eigen::Vector2d start = freeNear(base, {2.5, 2.5}), goal = freeNear(base, {17.0, 17.0});
@@ -96,6 +97,7 @@ DwaRun driveThroughOffice(const planning::Footprint& fp) {
   common::Pose2 T(start.x(), start.y(), 0.0);
   control::Velocity2 v;
   control::BackUpRecovery backup;
+  control::ProgressChecker progress;  // 0.5 m within 10 s
   bool backing_up = false, force_replan = false;
   int k = 0, stuck_cycles = 0;
   for (; k < 3000 && (T.translation() - goal).norm() > 0.25; ++k) {
@@ -129,7 +131,10 @@ DwaRun driveThroughOffice(const planning::Footprint& fp) {
     run.trajectories += r.evaluated;
     run.no_legal += r.status != control::ControlStatus::Ok;
     stuck_cycles = r.status == control::ControlStatus::Ok ? 0 : stuck_cycles + 1;
-    if (stuck_cycles >= 10) backup.start(T, 0.1 * k), backing_up = true, stuck_cycles = 0, ++run.recoveries;
+    if (stuck_cycles >= 10 || !progress.update(T, 0.1 * k)) {  // no way out, or a local minimum
+      backup.start(T, 0.1 * k), backing_up = true, stuck_cycles = 0, ++run.recoveries;
+      progress.reset();
+    }
     v = r.cmd;
     T = control::rollout(T, v, 0.1, 0.1).poses.back();
     run.contacts += control::CollisionChecker(truth, fp, T, {}, 0.0).collides(T);
@@ -162,7 +167,10 @@ std::string runDwaBench() {
         "replan on the live costmap). The controller works on an 8 m rolling window of the layered costmap; the "
         "rectangle exercises the exact polygon-edge checks. Thread CPU time per cycle; replanning is not in the DWA "
         "column; contacts are counted against the true world with the true footprint. After 10 cycles without a legal "
-        "rollout the loop backs up 0.3 m (`BackUpRecovery`) and replans, as the navigator will.\n\n"
+        "rollout, or no progress (`ProgressChecker`: 0.5 m in 10 s), the loop backs up 0.3 m (`BackUpRecovery`) and "
+        "replans, as the navigator will. Planner and controller share one costmap, inflated for "
+        "the circumscribed radius + 7.5 cm; the controller checks the true footprint exactly (for the rectangle that "
+        "costmap's radii do not match the polygon, so every rollout pose gets the exact edge check).\n\n"
         "| footprint | cycles | rollouts / cycle | DWA mean ms | p50 | p99 | max | local costmap (scan into layer + 8 m "
         "window) mean ms | cycles without a legal rollout | back-up recoveries | replans | contacts | arrived |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
