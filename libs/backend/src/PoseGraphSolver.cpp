@@ -6,6 +6,21 @@
 #include "slamnav/backend/Initialization.h"
 
 namespace slamnav::backend {
+namespace {
+
+/// The guess is already within the noise: low χ² per residual dimension and no outlying factor.
+bool guessWithinNoise(const PoseGraph& graph, const InitParams& init) {
+  double chi2 = 0, worst = 0, dims = 0;
+  for (std::size_t f = 0; f < graph.factors().size(); ++f) {
+    const double s = graph.factors()[f].factor->chi2(graph.refs(f, graph.variables()));
+    chi2 += s;
+    worst = std::max(worst, s);
+    dims += graph.factors()[f].factor->dim();
+  }
+  return dims > 0 && chi2 <= init.auto_keep_chi2_per_dim * dims && worst <= init.auto_keep_max_factor_chi2;
+}
+
+}  // namespace
 
 SolveReport solvePoseGraph(const PoseGraph& graph, const InitParams& init, const OptimizerParams& params) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -15,6 +30,8 @@ SolveReport solvePoseGraph(const PoseGraph& graph, const InitParams& init, const
   report.initialization = init.initialization;
   if (init.initialization == "spanning_tree") {
     start.setValues(spanningTreeInit(graph));
+  } else if (init.initialization == "auto" && guessWithinNoise(graph, init)) {
+    report.initialization = "file";
   } else if (init.initialization == "chordal" || init.initialization == "auto") {
     const std::vector<Variable> chordal = chordalInit(graph);
     const bool better = graph.chi2(chordal) < report.file_chi2;

@@ -106,19 +106,19 @@ std::string table(const std::vector<Row>& rows, const IncrementalRow& inc, doubl
   o << "## Pose-graph back end (libs/backend) vs Ceres 2.1 and MRPT levmarq\n\n"
     << "Reproduce: `" << cmd << "` (Release build, single thread: OMP_NUM_THREADS=1, Ceres num_threads=1).\n"
     << "χ² = Σ eᵀΩe, e = [R_aᵀ(t_b − t_a) − t_ab ; rotation error] (2·vec(q) in 3D), the same function for all "
-       "solvers. Ours: ini/optimize.ini defaults (initialization=auto → chordal, LM λ₀=1e-9, eigen_ldlt in 2D, "
-       "CHOLMOD in 3D). Ceres: LM, SPARSE_NORMAL_CHOLESKY (SuiteSparse), autodiff, default tolerances, 100 "
+       "solvers. Ours: ini/optimize.ini defaults (initialization=auto: the file's guess when it is already within "
+       "the noise, else chordal — column 'init'; LM λ₀=1e-9; eigen_ldlt in 2D, CHOLMOD in 3D). Ceres: LM, SPARSE_NORMAL_CHOLESKY (SuiteSparse), autodiff, default tolerances, 100 "
        "iterations, from the file's guess; 'Ceres+chordal' starts Ceres from our chordal guess. Times include "
        "initialisation and problem set-up. MRPT: optimize_graph_spa_levmarq, 100 iterations, cap "
     << fmt("%.0f", cap)
     << " s. Times for ours and Ceres are the best of 3 runs (1 run when Ceres takes > 5 s); MRPT runs once in a "
        "child process. MRPT/ours compares wall times even though MRPT stops at a higher χ².\n\n"
-    << "| file | poses / edges | ours χ² | it | s | Ceres χ² | it | s | χ² ours/Ceres | time ours/Ceres | "
+    << "| file | poses / edges | init | ours χ² | it | s | Ceres χ² | it | s | χ² ours/Ceres | time ours/Ceres | "
        "Ceres+chordal χ² | s | MRPT χ² | MRPT s | MRPT/ours time |\n"
-    << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Row& r : rows) {
     const auto& u = r.ours.result;
-    o << "| " << r.name << " | " << r.poses << " / " << r.edges << " | " << fmt("%.4f", u.final_chi2) << " | "
+    o << "| " << r.name << " | " << r.poses << " / " << r.edges << " | " << r.ours.initialization << " | " << fmt("%.4f", u.final_chi2) << " | "
       << u.iterations << " | " << fmt("%.3f", u.seconds) << " | " << fmt("%.4f", r.ceres_chi2) << " | "
       << r.ceres.iterations << " | " << fmt("%.3f", r.ceres.seconds) << " | "
       << fmt("%.6f", u.final_chi2 / r.ceres_chi2) << " | " << fmt("%.3f", u.seconds / r.ceres.seconds) << " | "
