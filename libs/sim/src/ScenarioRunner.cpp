@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <sstream>
 
 #include "PathImage.h"
 #include "RunRecorder.h"
@@ -76,9 +77,19 @@ struct RunMeter {
   PathDrawing drawing;
   bool touching = false;
   double cpu_total_ms = 0;
+  // "stamp x y yaw" lines: ground truth, odometry, the pose the navigator was given.
+  std::ostringstream truth_txt, odometry_txt, reported_txt;
 
   void sample(const Simulator& sim, const SimRobotInterface& robot, double dt_s) {
     const auto& T = sim.robot().T_world_base();
+    const auto line = [&](std::ostringstream& o, const common::Pose2& p) {
+      char b[128];
+      std::snprintf(b, sizeof b, "%.3f %.4f %.4f %.5f\n", sim.stamp(), p.x, p.y, p.yaw);
+      o << b;
+    };
+    line(truth_txt, T);
+    line(odometry_txt, sim.robot().T_odom_base());
+    line(reported_txt, robot.lastReportedPose());
     if (!drawing.driven.empty()) result.path_length_m += (T.translation() - drawing.driven.back()).norm();
     drawing.driven.push_back(T.translation());
     drawing.believed.push_back(robot.lastReportedPose().translation());
@@ -149,6 +160,10 @@ void writeMetrics(const std::string& path, const RunResult& r) {
 void writeOutputs(const RunOptions& o, const Scenario& s, const WorldMap& world, RunMeter& m) {
   if (o.write_image) writePathImage(o.output_dir + "/path.png", world, m.drawing);
   writeMetrics(o.output_dir + "/metrics.json", m.result);
+  const std::string header = "# stamp_s x_m y_m yaw_rad (world frame; odometry in its own drifting frame)\n";
+  common::writeFileAtomically(o.output_dir + "/ground_truth.txt", header + m.truth_txt.str());
+  common::writeFileAtomically(o.output_dir + "/odometry.txt", header + m.odometry_txt.str());
+  common::writeFileAtomically(o.output_dir + "/reported_pose.txt", header + m.reported_txt.str());
   s.effective.save(o.output_dir + "/effective.ini");
 }
 

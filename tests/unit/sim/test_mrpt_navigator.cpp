@@ -6,7 +6,10 @@
 #include <mrpt/obs/CObservationRobotPose.h>
 #include <mrpt/serialization/CArchive.h>
 
+#include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "slamnav/sim/MrptReactiveNavigator.h"
 #include "slamnav/sim/ScenarioRunner.h"
@@ -46,4 +49,15 @@ TEST(MrptReactiveNavigator, ReachesTheGoalInOpenSpaceThroughOurInterface) {
   EXPECT_TRUE(std::filesystem::is_regular_file(out + "/path.png"));
   EXPECT_TRUE(std::filesystem::is_regular_file(out + "/metrics.json"));
   EXPECT_TRUE(std::filesystem::is_regular_file(out + "/effective.ini"));
+  // One "stamp x y yaw" line per simulated step, ending at the goal.
+  std::ifstream truth(out + "/ground_truth.txt");
+  std::string line, last;
+  int lines = 0;
+  while (std::getline(truth, line))
+    if (!line.empty() && line[0] != '#') ++lines, last = line;
+  EXPECT_EQ(lines, r.cycles - 1);  // the last cycle reports arrival before stepping
+  std::istringstream ss(last);
+  double t, x, y;
+  ss >> t >> x >> y;
+  EXPECT_NEAR(std::hypot(x - scenario.goals().back().x, y - scenario.goals().back().y), r.final_goal_error_m, 1e-3);
 }

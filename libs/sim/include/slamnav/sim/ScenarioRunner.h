@@ -1,6 +1,7 @@
 // Runs one scenario with one navigator: steps simulator and navigator at the
 // scenario's fixed period on the simulated MRPT clock, measures the run and
-// writes run.rawlog, path.png, metrics.json and effective.ini.
+// writes run.rawlog, path.png, metrics.json, effective.ini and the
+// trajectories ground_truth.txt, odometry.txt, reported_pose.txt (stamp x y yaw).
 #pragma once
 
 #include <string>
