@@ -8,5 +8,3 @@ add_executable(bench_backend bench_backend.cpp CeresReference.cpp MrptReference.
 target_link_libraries(bench_backend PRIVATE slamnav::backend Ceres::ceres mrpt::graphslam mrpt::graphs mrpt::poses)
 target_compile_definitions(bench_backend PRIVATE
   SLAMNAV_SHARED_DATASETS="${SLAMNAV_SHARED_DATASETS}" SLAMNAV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_executable(backend_dev dev_main.cpp CeresReference.cpp)
-target_link_libraries(backend_dev PRIVATE slamnav::backend Ceres::ceres)
