@@ -36,6 +36,8 @@ enum class PoseSource { GroundTruth, Odometry, Localization };
 PoseSource poseSourceFromName(const std::string& name);
 
 /// A localizer the navigator's pose comes from: T_map_base at the current time.
+/// A real localizer must read only what a robot has: sim.scan() and
+/// sim.robot().T_odom_base() (ground truth is there for the stand-in only).
 using Localizer = std::function<common::Pose2(const Simulator&)>;
 
 /// One event the navigator reported through the interface.
