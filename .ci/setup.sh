@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-PACKAGES=(build-essential cmake pkg-config zlib1g-dev
+PACKAGES=(build-essential cmake pkg-config zlib1g-dev libsuitesparse-dev
   libmrpt-dev mrpt-apps mrpt-common
   libeigen3-dev libpcl-dev libopencv-dev libwxgtk3.2-dev
   libgtest-dev libbenchmark-dev libceres-dev)

@@ -8,6 +8,7 @@
 #include "slamnav/backend/PoseGraphSolver.h"
 #include "slamnav/backend/RobustParams.h"
 #include "slamnav/common/AtomicFile.h"
+#include "slamnav/backend/OptimizeConfig.h"
 #include "slamnav/config/Loader.h"
 
 namespace {
@@ -51,15 +52,11 @@ int runOptimize(const app::Args& raw) {
   const std::string output = args.required("output");
   config::Loader loader;
   if (const auto path = args.option("config")) loader = config::Loader(config::IniFile::load(*path));
-  const auto read_params = loader.load<backend::GraphReadParams>("input");
-  const auto init = loader.load<backend::InitParams>("initialization");
-  const auto robust = loader.load<backend::RobustParams>("robust");
-  const auto optimizer = loader.load<backend::OptimizerParams>("optimizer");
-  loader.finish();
+  const backend::OptimizeConfig cfg = backend::loadOptimizeConfig(loader);
 
-  backend::GraphFile file = backend::loadGraphFile(input, read_params);
-  backend::applyRobustKernels(file.graph, robust);
-  const backend::SolveReport report = backend::solvePoseGraph(file.graph, init, optimizer);
+  backend::GraphFile file = backend::loadGraphFile(input, cfg.input);
+  backend::applyRobustKernels(file.graph, cfg.robust);
+  const backend::SolveReport report = backend::solvePoseGraph(file.graph, cfg.initialization, cfg.optimizer);
   for (const auto& w : file.warnings) std::cerr << "warning: " << w << "\n";
   for (const auto& w : report.result.warnings) std::cerr << "warning: " << w << "\n";
 

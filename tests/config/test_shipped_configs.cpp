@@ -7,10 +7,7 @@
 #include <functional>
 #include <map>
 
-#include "slamnav/backend/OptimizerParams.h"
-#include "slamnav/backend/PoseGraphSolver.h"
-#include "slamnav/backend/RobustParams.h"
-#include "slamnav/backend/GraphFileIo.h"
+#include "slamnav/backend/OptimizeConfig.h"
 #include "slamnav/config/Loader.h"
 #include "slamnav/eval/EvalParams.h"
 #include "slamnav/io/IngestParams.h"
@@ -37,13 +34,7 @@ const std::map<std::string, LoadFn>& loaders() {
          l.finish();
        }},
       {"optimize.ini",
-       [](config::Loader& l) {
-         l.load<backend::GraphReadParams>("input");
-         l.load<backend::InitParams>("initialization");
-         l.load<backend::RobustParams>("robust");
-         l.load<backend::OptimizerParams>("optimizer");
-         l.finish();
-       }},
+       [](config::Loader& l) { backend::loadOptimizeConfig(l); }},
   };
   return m;
 }
