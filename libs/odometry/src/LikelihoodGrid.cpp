@@ -15,6 +15,11 @@ LikelihoodGrid::LikelihoodGrid(const Points2& points, double resolution_m, doubl
     hi = hi.cwiseMax(p);
   }
   origin_ = lo - Eigen::Vector2d::Constant(margin_m);
+  // Memory guard: a point set far larger than a submap would need gigabytes;
+  // coarsen the cells so one level stays within kMaxCells.
+  constexpr double kMaxCells = 4e6;
+  const double area = (hi.x() - lo.x() + 2 * margin_m) * (hi.y() - lo.y() + 2 * margin_m);
+  res_ = std::max(res_, std::sqrt(area / kMaxCells));
   width_ = int(std::ceil((hi.x() - lo.x() + 2 * margin_m) / res_)) + 1;
   height_ = int(std::ceil((hi.y() - lo.y() + 2 * margin_m) / res_)) + 1;
   std::vector<float> base(std::size_t(width_) * std::size_t(height_), 0.f);

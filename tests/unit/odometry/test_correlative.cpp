@@ -91,3 +91,13 @@ TEST(CorrelativeMatcher, IntelScansFromAFarOffGuess) {
   std::cout << "Intel, guess 1.5 m / 25 deg off: " << ok << " of " << tried << " recovered\n";
   EXPECT_GE(ok, tried * 9 / 10) << ok << " of " << tried;
 }
+
+TEST(LikelihoodGrid, HugePointSetsGetCoarserCellsNotGigabytes) {
+  const Points2 far_apart = {{-1000.0, -1000.0}, {1000.0, 1000.0}};
+  const LikelihoodGrid g(far_apart, 0.05, 0.1, 1.0, 3);
+  EXPECT_GT(g.resolution(), 0.5);
+  EXPECT_EQ(g.levels(), 3);
+  const LikelihoodGrid small(Points2{{0.0, 0.0}, {10.0, 5.0}}, 0.05, 0.1, 1.0, 3);
+  EXPECT_DOUBLE_EQ(small.resolution(), 0.05);
+  EXPECT_GT(small.at(0, small.cellOf({10.0, 5.0}).x(), small.cellOf({10.0, 5.0}).y()), 0.99f);
+}

@@ -13,7 +13,8 @@ namespace slamnav::odometry {
 
 class LikelihoodGrid {
  public:
-  /// Covers the points' bounding box grown by `margin_m`.
+  /// Covers the points' bounding box grown by `margin_m`; the cell grows beyond
+  /// `resolution_m` when needed to keep a level under 4 million cells.
   LikelihoodGrid(const Points2& points, double resolution_m, double sigma_m, double margin_m, int levels);
 
   double resolution() const { return res_; }
