@@ -1,6 +1,7 @@
 // Costmap + raw-scan contact test for one footprint pose.
 #include "slamnav/control/CollisionChecker.h"
 
+#include "slamnav/planning/InflationLayer.h"
 #include "slamnav/planning/SegmentTraversal.h"
 
 #include <algorithm>
@@ -10,6 +11,21 @@ namespace slamnav::control {
 
 namespace cost = planning::cost;
 
+namespace {
+// Lowest centre cost at which some footprint point may be on a lethal cell: the
+// inflation cost at the circumscribed radius plus one cell diagonal (centre-sampled
+// distances), computed for *this* footprint from the costmap's inflation settings.
+// 255 = never (the inscribed zone already covers the polygon); 0 = always check.
+std::uint8_t polygonCheckCost(const planning::Costmap& cm, const planning::Footprint& fp) {
+  const double need_m = fp.circumscribedRadius() + std::sqrt(2.0) * cm.geometry.resolution_m;
+  if (need_m <= cm.inscribed_radius_m) return 255;
+  if (cm.cost_scaling_per_m <= 0) return 0;
+  planning::InflationParams p;
+  p.inflation_radius_m = cm.inflation_radius_m, p.cost_scaling_per_m = cm.cost_scaling_per_m;
+  return planning::inflationCost(need_m, cm.inscribed_radius_m, p);
+}
+}  // namespace
+
 CollisionChecker::CollisionChecker(const planning::Costmap& costmap, const planning::Footprint& footprint,
                                    const common::Pose2& T_map_base_now,
                                    const std::vector<Eigen::Vector2d>& scan_points_base, double scan_margin_m)
@@ -18,11 +34,7 @@ CollisionChecker::CollisionChecker(const planning::Costmap& costmap, const plann
       T_base_map_now_(T_map_base_now.inverse()),
       margin_m_(scan_margin_m),
       reach_m_(footprint.circumscribedRadius() + scan_margin_m),
-      // The costmap's circumscribed cost is only meaningful for the footprint it was inflated for.
-      polygon_check_cost_(std::abs(costmap.inscribed_radius_m - footprint.inscribedRadius()) < 1e-9 &&
-                                  std::abs(costmap.circumscribed_radius_m - footprint.circumscribedRadius()) < 1e-9
-                              ? costmap.circumscribed_cost
-                              : std::uint8_t{0}) {
+      polygon_check_cost_(polygonCheckCost(costmap, footprint)) {
   if (scan_points_base.empty()) return;
   Eigen::Vector2d lo = scan_points_base.front(), hi = lo;
   for (const auto& p : scan_points_base) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);

@@ -18,6 +18,7 @@ Costmap extractWindow(const Costmap& map, const Eigen::Vector2d& centre_map, dou
   out.inscribed_radius_m = map.inscribed_radius_m;
   out.circumscribed_radius_m = map.circumscribed_radius_m;
   out.circumscribed_cost = map.circumscribed_cost;
+  out.inflation_radius_m = map.inflation_radius_m, out.cost_scaling_per_m = map.cost_scaling_per_m;
   for (int y = 0; y < n; ++y)
     for (int x = 0; x < n; ++x)
       if (g.inBounds(lo.x() + x, lo.y() + y)) out.at(x, y) = map.at(lo.x() + x, lo.y() + y);

@@ -29,6 +29,7 @@ Costmap buildStaticCostmap(const OccupancyGrid& grid, const Footprint& footprint
   Costmap out(g, cost::kFree);
   out.inscribed_radius_m = inscribed;
   out.circumscribed_radius_m = footprint.circumscribedRadius();
+  out.inflation_radius_m = p.inflation_radius_m, out.cost_scaling_per_m = p.cost_scaling_per_m;
   // Distances are between cell centres: allow one cell diagonal of slack.
   const double slack_m = std::sqrt(2.0) * g.resolution_m;
   out.circumscribed_cost = std::min<std::uint8_t>(

@@ -169,8 +169,8 @@ std::string runDwaBench() {
         "column; contacts are counted against the true world with the true footprint. After 10 cycles without a legal "
         "rollout, or no progress (`ProgressChecker`: 0.5 m in 10 s), the loop backs up 0.3 m (`BackUpRecovery`) and "
         "replans, as the navigator will. Planner and controller share one costmap, inflated for "
-        "the circumscribed radius + 7.5 cm; the controller checks the true footprint exactly (for the rectangle that "
-        "costmap's radii do not match the polygon, so every rollout pose gets the exact edge check).\n\n"
+        "the circumscribed radius + 7.5 cm; the controller checks the true footprint (exact polygon edges only where the "
+        "costmap says an obstacle may be within the circumscribed radius).\n\n"
         "| footprint | cycles | rollouts / cycle | DWA mean ms | p50 | p99 | max | local costmap (scan into layer + 8 m "
         "window) mean ms | cycles without a legal rollout | back-up recoveries | replans | contacts | arrived |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";

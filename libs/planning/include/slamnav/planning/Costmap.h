@@ -22,6 +22,8 @@ struct Costmap {
   std::vector<std::uint8_t> cells;  ///< row-major like OccupancyGrid
   double inscribed_radius_m = 0;      ///< of the footprint the costmap was inflated for
   double circumscribed_radius_m = 0;  ///< of the same footprint
+  double inflation_radius_m = 0;      ///< inflation it was built with (0 = unknown)
+  double cost_scaling_per_m = 0;      ///< (0 = unknown)
   /// Cost at the circumscribed radius plus one cell diagonal: a centre cheaper
   /// than this cannot put any part of a polygon footprint on a lethal cell
   /// (Nav2's trick). 0 when the inflation does not reach that far.
