@@ -65,6 +65,7 @@ void Slam2D::addKeyframe(const Pose2& T_odom_base, const Points2& points, double
     const Pose2 T_prev_cur = common::between(kf_odom_.back(), T_odom_base);
     graph_.addKeyframe(graph_.pose(prev) * T_prev_cur);
     graph_.addOdometry(prev, prev + 1, T_prev_cur);
+    graph_.update();  // places the new pose by composition: no solve
   }
   kf_odom_.push_back(T_odom_base);
   kf_points_.push_back(points);
@@ -74,8 +75,13 @@ void Slam2D::addKeyframe(const Pose2& T_odom_base, const Points2& points, double
 }
 
 std::size_t Slam2D::closeLoops(std::size_t k, double stamp_s) {
+  // The gate grows with the current pose's marginal uncertainty (seed 000 §2.3);
+  // a factorisation per keyframe is not needed, the covariance changes slowly.
+  if (k % config_.loop_candidates.covariance_every_keyframes == 0 || !current_cov_)
+    if (auto c = graph_.positionCovariance(k)) current_cov_ = *c;
   std::vector<KeyframeSummary> summaries(graph_.size());
   for (std::size_t i = 0; i < graph_.size(); ++i) summaries[i] = {graph_.pose(i), kf_path_m_[i], {}};
+  if (current_cov_) summaries[k].cov_xy = *current_cov_;
   std::size_t accepted = 0;
   for (const LoopCandidate& c : findLoopCandidates(summaries, k, config_.loop_candidates)) {
     ++stats_.loop_candidates;
@@ -99,15 +105,19 @@ std::size_t Slam2D::closeLoops(std::size_t k, double stamp_s) {
 }
 
 void Slam2D::solve() {
-  const backend::OptimizeResult r = graph_.optimize(config_.optimizer);
+  graph_.update();
   ++stats_.optimizations;
-  stats_.final_chi2 = r.final_chi2;
-  stats_.final_termination = backend::terminationName(r.termination);
   pending_loops_ = 0;
+  current_cov_.reset();  // loops shrink the uncertainty
 }
 
 void Slam2D::finish() {
-  if (graph_.loopCount() > 0) solve();
+  if (graph_.loopCount() > 0) {
+    const backend::OptimizeResult r = graph_.optimize(config_.optimizer);
+    ++stats_.optimizations;
+    stats_.final_chi2 = r.final_chi2;
+    stats_.final_termination = backend::terminationName(r.termination);
+  }
   const std::vector<double> w = graph_.loopWeights();
   std::size_t next = 0;
   for (auto& rec : loops_)

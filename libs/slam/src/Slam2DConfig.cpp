@@ -6,12 +6,8 @@ namespace slamnav::slam {
 
 Slam2DConfig loadSlam2DConfig(config::Loader& loader) {
   Slam2DConfig c;
-  // Point-to-point scan-to-map odometry is the robust choice measured on the
-  // radish logs (point-to-line lost its heading at the start of ACES).
-  odometry::MatcherParams front_end;
-  front_end.method = "icp_point_to_point";
   c.preprocess = loader.load<odometry::PreprocessParams>("preprocess");
-  c.matcher = loader.load<odometry::MatcherParams>("matcher", front_end);
+  c.matcher = loader.load<odometry::MatcherParams>("matcher");
   c.odometry = loader.load<odometry::OdometryParams>("odometry");
   c.keyframes = loader.load<odometry::KeyframeParams>("keyframes");
   c.loop_candidates = loader.load<LoopCandidateParams>("loop_candidates");

@@ -5,9 +5,11 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "slamnav/backend/IncrementalOptimizer.h"
 #include "slamnav/backend/Optimizer.h"
 #include "slamnav/backend/PoseGraph.h"
 #include "slamnav/common/Pose2.h"
@@ -44,8 +46,13 @@ class KeyframeGraph2D {
   void addLoop(std::size_t from, std::size_t to, const common::Pose2& T_from_to,
                const Eigen::Matrix3d& information);
 
+  /// Incremental update (odometry leaves placed by composition, loops solved by
+  /// re-linearising what moved); returns how many keyframes moved.
+  std::size_t update();
   /// Batch solve from the current estimate; keeps the result as the new estimate.
   backend::OptimizeResult optimize(const backend::OptimizerParams& params);
+  /// Marginal covariance of keyframe k's position (relative to the first keyframe).
+  std::optional<Eigen::Matrix2d> positionCovariance(std::size_t k);
 
   std::size_t size() const { return poses_.size(); }
   std::size_t loopCount() const { return loops_; }
@@ -53,11 +60,14 @@ class KeyframeGraph2D {
   const std::vector<common::Pose2>& poses() const { return poses_; }
   /// Per loop edge: the IRLS weight of its kernel at the current estimate (1 = fully trusted).
   std::vector<double> loopWeights() const;
-  const backend::PoseGraph& graph() const { return graph_; }
+  const backend::PoseGraph& graph() const { return batch_ ? *batch_ : inc_.graph(); }
 
  private:
+  void refreshPoses(const backend::PoseGraph& g);
+
   GraphParams params_;
-  backend::PoseGraph graph_;
+  backend::IncrementalOptimizer inc_;
+  std::unique_ptr<backend::PoseGraph> batch_;  ///< the graph after a batch solve (until the next change)
   std::vector<common::Pose2> poses_;
   std::vector<std::size_t> loop_factors_;
   std::size_t loops_ = 0;

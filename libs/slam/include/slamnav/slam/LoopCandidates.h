@@ -21,6 +21,7 @@ struct LoopCandidateParams {
   double min_travel_m = 8.0;        ///< path length between the two keyframes
   std::uint32_t max_candidates = 3;
   std::uint32_t min_index_spacing = 3;  ///< picked candidates at least this many keyframes apart
+  std::uint32_t covariance_every_keyframes = 10;  ///< marginal covariance refresh period
 
   template <class V>
   void visit(V& v);
@@ -55,4 +56,6 @@ void slamnav::slam::LoopCandidateParams::visit(V& v) {
   v.field("min_travel_m", min_travel_m, "path length between the keyframes of a loop", config::nonNegative());
   v.field("max_candidates", max_candidates, "candidates verified per keyframe", config::between(1, 50));
   v.field("min_index_spacing", min_index_spacing, "picked candidates at least this many keyframes apart", config::between(1, 1000));
+  v.field("covariance_every_keyframes", covariance_every_keyframes,
+          "recompute the current keyframe's marginal covariance every this many keyframes", config::between(1, 100000));
 }

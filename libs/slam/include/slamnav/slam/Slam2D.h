@@ -80,6 +80,7 @@ class Slam2D {
   std::optional<common::Pose2> last_wheel_, last_pose_;
   double last_stamp_s_ = 0, path_m_ = 0;
   std::size_t pending_loops_ = 0;
+  std::optional<Eigen::Matrix2d> current_cov_;  ///< of the latest keyframe, refreshed every few keyframes
   Slam2DStats stats_;
 };
 
