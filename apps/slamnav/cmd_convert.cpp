@@ -50,6 +50,8 @@ int runConvert(const app::Args& raw) {
   const auto result = io::convertLog(in, out, params, options,
                                      [&](double f, std::size_t n) { progress.update(f, n); });
   progress.finish();
+  // The output is a single file, so its effective configuration sits beside it.
+  loader.effective().save(out + ".effective.ini");
   std::cout << out << ": " << result.written << " observations";
   for (const auto& [label, n] : result.written_per_label) std::cout << ", " << label << " " << n;
   std::cout << "\n";
