@@ -7,6 +7,7 @@
 #include "Command.h"
 #include "slamnav/common/Error.h"
 #include "slamnav/common/Progress.h"
+#include "slamnav/common/AtomicFile.h"
 #include "slamnav/config/Loader.h"
 #include "slamnav/io/LogConverter.h"
 
@@ -51,7 +52,7 @@ int runConvert(const app::Args& raw) {
                                      [&](double f, std::size_t n) { progress.update(f, n); });
   progress.finish();
   // The output is a single file, so its effective configuration sits beside it.
-  loader.effective().save(out + ".effective.ini");
+  if (common::fileExists(out)) loader.effective().save(out + ".effective.ini");
   std::cout << out << ": " << result.written << " observations";
   for (const auto& [label, n] : result.written_per_label) std::cout << ", " << label << " " << n;
   std::cout << "\n";
