@@ -7,9 +7,9 @@ include(GoogleTest)
 # slamnav_add_test(<name> SOURCES ... DEPS ... [LABELS ...])
 function(slamnav_add_test name)
   cmake_parse_arguments(A "" "" "SOURCES;DEPS;LABELS" ${ARGN})
-  add_executable(${name} ${A_SOURCES})
+  add_executable(${name} ${A_SOURCES} ${CMAKE_SOURCE_DIR}/tests/TestMain.cpp)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
-  target_link_libraries(${name} PRIVATE ${A_DEPS} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${A_DEPS} GTest::gtest)
   target_compile_definitions(${name} PRIVATE
     SLAMNAV_MRPT_DATASETS="${SLAMNAV_MRPT_DATASETS}"
     SLAMNAV_SHARED_DATASETS="${SLAMNAV_SHARED_DATASETS}"

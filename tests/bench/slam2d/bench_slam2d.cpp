@@ -119,19 +119,22 @@ std::string icpSlamIni(const std::string& rawlog) {
 std::vector<Row> runDataset(const Dataset& d, const std::string& work) {
   fs::create_directories(work);
   std::vector<Row> rows;
-  Row odo{"odometry only"};
+  Row odo;
+  odo.method = "odometry only";
   score(odo, odometryTrajectory(d.log), d);
   rows.push_back(odo);
 
   const std::string rawlog = work + "/input.rawlog";
   runChild({SLAMNAV_EXE, "convert", d.log, rawlog}, work, work + "/convert.log");
   std::ofstream(work + "/icp-slam.ini") << icpSlamIni(rawlog);
-  Row icp{"MRPT icp-slam (LM)"};
+  Row icp;
+  icp.method = "MRPT icp-slam (LM)";
   icp.run = runChild({"icp-slam", "icp-slam.ini"}, work, work + "/icp-slam.log");
   score(icp, icpSlamTrajectory(rawlog, work + "/icp_out/log_estimated_path.txt"), d);
   rows.push_back(icp);
 
-  Row ours{"slamnav map"};
+  Row ours;
+  ours.method = "slamnav map";
   ours.run = runChild({SLAMNAV_EXE, "map", "--config", kSource + "/ini/slam-2d.ini", "--input", d.log, "--out",
                        work + "/slamnav"},
                       work, work + "/slamnav.log");
