@@ -57,8 +57,9 @@ LoopDecision judge(const odometry::MatchResult& m, const Pose2& guess, double pa
 }  // namespace
 
 LoopDecision verifyLoop(const Points2& current, Submap& submap, const Pose2& T_map_cand, const Pose2& T_map_cur,
-                        double path_m, const odometry::ScanMatcher& matcher, const odometry::CorrelativeMatcher* wide,
-                        const LoopClosureParams& p) {
+                        double path_m, double sigma_m, const odometry::ScanMatcher& matcher,
+                        const odometry::CorrelativeMatcher* wide, const LoopClosureParams& p) {
+  if (sigma_m < p.wide_search_min_sigma_m) wide = nullptr;
   const Pose2 guess = T_map_cand.inverse() * T_map_cur;
   LoopDecision best;
   best.reason = "no start converged";

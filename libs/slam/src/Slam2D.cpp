@@ -82,13 +82,14 @@ std::size_t Slam2D::closeLoops(std::size_t k, double stamp_s) {
   std::vector<KeyframeSummary> summaries(graph_.size());
   for (std::size_t i = 0; i < graph_.size(); ++i) summaries[i] = {graph_.pose(i), kf_path_m_[i], {}};
   if (current_cov_) summaries[k].cov_xy = *current_cov_;
+  const double sigma_m = current_cov_ ? std::sqrt(std::max(0.0, current_cov_->trace())) : 0.0;
   std::size_t accepted = 0;
   for (const LoopCandidate& c : findLoopCandidates(summaries, k, config_.loop_candidates)) {
     ++stats_.loop_candidates;
     const auto submap = submaps_.get(kf_points_, graph_.poses(), c.keyframe);
     LoopRecord rec{k, c.keyframe, stamp_s, c.distance_m, c.gate_m, {}, -1};
     rec.decision = verifyLoop(kf_points_[k], *submap, graph_.pose(c.keyframe), graph_.pose(k),
-                              kf_path_m_[k] - kf_path_m_[c.keyframe], *loop_matcher_, wide_matcher_.get(),
+                              kf_path_m_[k] - kf_path_m_[c.keyframe], sigma_m, *loop_matcher_, wide_matcher_.get(),
                               config_.loop_closure);
     if (rec.decision.accepted) {
       graph_.addLoop(c.keyframe, k, rec.decision.T_cand_cur, rec.decision.information);

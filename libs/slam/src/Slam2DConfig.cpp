@@ -16,7 +16,11 @@ Slam2DConfig loadSlam2DConfig(config::Loader& loader) {
   loop_defaults.max_iterations = 50;
   loop_defaults.max_correction_m = 3.0;
   c.loop_matcher = loader.load<odometry::MatcherParams>("loop_matcher", loop_defaults);
-  c.loop_search = loader.load<odometry::WideSearchParams>("loop_search");
+  // A 10 cm likelihood grid: the ICP refinement restores the precision, and a
+  // 5 cm pyramid per cached submap cost ~10 MB each (peak RSS 955 MiB on ACES).
+  odometry::WideSearchParams search_defaults;
+  search_defaults.resolution_m = 0.1;
+  c.loop_search = loader.load<odometry::WideSearchParams>("loop_search", search_defaults);
   c.graph = loader.load<GraphParams>("graph");
   c.optimizer = loader.load<backend::OptimizerParams>("optimizer");
   c.refinement = loader.load<RefinementParams>("refinement");

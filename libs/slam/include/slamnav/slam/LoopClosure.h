@@ -26,6 +26,7 @@ struct LoopClosureParams {
   double max_correction_deg = 10.0;
   double max_correction_per_m_deg = 0.5;
   bool wide_search = true;                ///< branch-and-bound search ([loop_search]) when ICP from the estimate fails
+  double wide_search_min_sigma_m = 0.25;  ///< ... and the pose is this uncertain (else ICP's basin covers it)
   double max_correspondence_m = 0.6;
 
   template <class V>
@@ -50,10 +51,11 @@ odometry::Points2 buildSubmap(const std::vector<odometry::Points2>& keyframe_poi
 /// Verify a loop between keyframe `cand` (its submap given) and the current keyframe:
 /// ICP from the estimate, then (when that fails and `wide` is given) a
 /// branch-and-bound search around it refined by the same ICP.
+/// `sigma_m` = sqrt(trace) of the current position covariance.
 LoopDecision verifyLoop(const odometry::Points2& current_points_base, Submap& submap,
                         const common::Pose2& T_map_cand, const common::Pose2& T_map_cur, double path_between_m,
-                        const odometry::ScanMatcher& matcher, const odometry::CorrelativeMatcher* wide,
-                        const LoopClosureParams& params);
+                        double sigma_m, const odometry::ScanMatcher& matcher,
+                        const odometry::CorrelativeMatcher* wide, const LoopClosureParams& params);
 
 }  // namespace slamnav::slam
 
@@ -73,6 +75,8 @@ void slamnav::slam::LoopClosureParams::visit(V& v) {
   v.field("max_correction_per_m_deg", max_correction_per_m_deg, "... plus this per metre of path",
           config::nonNegative());
   v.field("wide_search", wide_search, "branch-and-bound search ([loop_search]) when ICP from the estimate fails");
+  v.field("wide_search_min_sigma_m", wide_search_min_sigma_m,
+          "... and sqrt(trace of the position covariance) is at least this", config::nonNegative());
   v.field("max_correspondence_m", max_correspondence_m, "pairing distance of the verification match",
           config::positive());
 }

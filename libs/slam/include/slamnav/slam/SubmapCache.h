@@ -27,7 +27,7 @@ struct Submap {
 
 class SubmapCache {
  public:
-  SubmapCache(std::size_t half_width, double voxel_m, double normal_radius_m, std::size_t capacity = 64);
+  SubmapCache(std::size_t half_width, double voxel_m, double normal_radius_m, std::size_t capacity = 12);
 
   /// The submap around keyframe `center`, in its frame.
   std::shared_ptr<Submap> get(const std::vector<odometry::Points2>& keyframe_points_base,
