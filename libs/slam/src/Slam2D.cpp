@@ -35,9 +35,10 @@ ScanOutcome Slam2D::addScan(const odometry::PolarScan& scan, const std::optional
   // 3. Keyframe decision (speed-adaptive distance needs the speed).
   double speed = 0;
   if (last_pose_) {
-    path_m_ += std::hypot(odo.T_odom_base.x - last_pose_->x, odo.T_odom_base.y - last_pose_->y);
+    const double step_m = std::hypot(odo.T_odom_base.x - last_pose_->x, odo.T_odom_base.y - last_pose_->y);
+    path_m_ += step_m;
     const double dt = scan.stamp_s - last_stamp_s_;
-    if (dt > 0) speed = std::hypot(odo.T_odom_base.x - last_pose_->x, odo.T_odom_base.y - last_pose_->y) / dt;
+    if (dt > 0) speed = step_m / dt;
   }
   last_pose_ = odo.T_odom_base;
   last_stamp_s_ = scan.stamp_s;
