@@ -11,6 +11,7 @@
 #include "slamnav/config/Loader.h"
 #include "slamnav/eval/EvalParams.h"
 #include "slamnav/io/IngestParams.h"
+#include "slamnav/navigation/NavigatorParams.h"
 #include "slamnav/sim/Scenario.h"
 #include "slamnav/slam/MapConfig.h"
 
@@ -35,6 +36,7 @@ const std::map<std::string, LoadFn>& loaders() {
        }},
       {"optimize.ini",
        [](config::Loader& l) { backend::loadOptimizeConfig(l); }},
+      {"navigate.ini", [](config::Loader& l) { navigation::loadNavigatorConfig(l); }},
   };
   return m;
 }

@@ -13,6 +13,8 @@
 #include "slamnav/common/AtomicFile.h"
 #include "slamnav/common/Error.h"
 #include "slamnav/common/MarkedSection.h"
+#include "slamnav/config/Loader.h"
+#include "slamnav/navigation/SlamnavNavigator.h"
 #include "slamnav/sim/MrptReactiveNavigator.h"
 #include "slamnav/sim/ScenarioRunner.h"
 
@@ -117,8 +119,7 @@ std::string table(const std::vector<std::string>& rows, const std::vector<Conten
       << t.collisions << " | " << (t.arrived ? fmt("%.2f", t.ratio_sum / t.arrived) : "–") << " | "
       << fmt("%.2f", t.runs ? t.cpu_sum / t.runs : 0.0) << " |\n";
   }
-  o << "| slamnav navigator | not wired yet (libs/navigation) | | | | |\n\n"
-    << "| scenario | expect | navigator | as expected | outcome | collisions | time to goal s | path / optimal m "
+  o << "\n| scenario | expect | navigator | as expected | outcome | collisions | time to goal s | path / optimal m "
        "| ratio | min clearance m | cpu ms |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) o << r;
   return o.str();
@@ -132,10 +133,12 @@ int main(int argc, char** argv) {
     sim::MrptReactiveOptions alone, planned;
     alone.ptg_cache_dir = planned.ptg_cache_dir = args.out + "/ptg_cache";
     planned.use_planner = true;
-    // The slamnav navigator (libs/navigation) joins here as one more contender
-    // once it exists: {"slamnav", <factory building it over the robot interface>}.
-    const std::vector<Contender> contenders = {{"mrpt_reactive", sim::mrptReactiveFactory(alone)},
-                                               {"mrpt_reactive_planner", sim::mrptReactiveFactory(planned)}};
+    // The slamnav navigator (libs/navigation) with the shipped ini/navigate.ini.
+    config::Loader nav_ini(config::IniFile::load(std::string(SLAMNAV_SOURCE_DIR) + "/ini/navigate.ini"));
+    const std::vector<Contender> contenders = {
+        {"mrpt_reactive", sim::mrptReactiveFactory(alone)},
+        {"mrpt_reactive_planner", sim::mrptReactiveFactory(planned)},
+        {"slamnav", navigation::slamnavFactory(navigation::loadNavigatorConfig(nav_ini))}};
     common::ensureDirectory(args.out + "/ptg_cache");
     std::vector<std::string> rows;
     std::vector<Tally> tallies(contenders.size());

@@ -1,0 +1,106 @@
+// The navigator's state machine, free of middleware: values in (pose, speed,
+// obstacle points, time), a velocity command and the phase out.
+//   idle -> planning -> following <-> recovering -> arrived | failed(reason)
+// Planning runs A* on the static + dynamic costmap (the static one alone when
+// live obstacles close every way), following runs DWA on a rolling window and
+// checks the path against the live costmap (replanning when it is blocked),
+// recovering backs up / rotates (alternately) when DWA has no legal rollout,
+// oscillates or makes no progress; too many recoveries in a row is "stuck".
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "slamnav/control/BackUpRecovery.h"
+#include "slamnav/control/DwaController.h"
+#include "slamnav/control/OscillationDetector.h"
+#include "slamnav/control/ProgressChecker.h"
+#include "slamnav/control/RotateRecovery.h"
+#include "slamnav/navigation/NavigatorParams.h"
+#include "slamnav/planning/AStarPlanner.h"
+#include "slamnav/planning/DynamicLayer.h"
+#include "slamnav/planning/Footprint.h"
+#include "slamnav/planning/OccupancyGrid.h"
+
+namespace slamnav::navigation {
+
+enum class NavPhase { Idle, Planning, Following, Recovering, Arrived, Failed };
+enum class FailureReason { None, StartOccupied, GoalOccupied, NoPath, TimedOut, Stuck };
+std::string toString(NavPhase p);
+std::string toString(FailureReason r);
+
+struct Goal {
+  Eigen::Vector2d xy_map;
+  double tolerance_m = 0.3;
+};
+
+struct NavInput {
+  double stamp_s = 0;
+  common::Pose2 T_map_base;
+  control::Velocity2 velocity;                 ///< measured, base frame
+  std::vector<Eigen::Vector2d> obstacles_base;  ///< sensed obstacle points now
+};
+
+struct NavOutput {
+  NavPhase phase = NavPhase::Idle;
+  FailureReason reason = FailureReason::None;
+  std::string detail;       ///< human words for a failure
+  control::Velocity2 cmd;   ///< zero when idle, arrived or failed
+};
+
+struct NavStats {
+  int plans = 0, blocked_replans = 0, recoveries = 0, cycles = 0;
+};
+
+class NavigatorCore {
+ public:
+  /// `footprint` is the robot's true outline (the controller checks it exactly).
+  NavigatorCore(const NavigatorConfig& config, const planning::OccupancyGrid& prior_map,
+                const planning::Footprint& footprint);
+
+  /// New request: forget the old one, plan at the next step.
+  void setGoals(std::vector<Goal> goals);
+  NavOutput step(const NavInput& in);
+
+  NavPhase phase() const { return phase_; }
+  const NavStats& stats() const { return stats_; }
+  const std::vector<Eigen::Vector2d>& path() const { return path_; }
+  const planning::Costmap& staticCostmap() const { return static_; }
+
+ private:
+  NavOutput fail(FailureReason r, const std::string& detail);
+  NavOutput plan(const NavInput& in, const planning::Costmap& live);
+  NavOutput follow(const NavInput& in);
+  NavOutput recover(const NavInput& in);
+  NavOutput startRecovery(const NavInput& in, const std::string& why);
+  bool pathBlocked(const NavInput& in, planning::Costmap& live_out);
+  NavOutput running(const control::Velocity2& cmd) const { return {phase_, FailureReason::None, "", cmd}; }
+  planning::Costmap planningCostmapNow(double now_s);
+
+  NavigatorConfig cfg_;
+  planning::Footprint footprint_;
+  planning::OccupancyGrid prior_;
+  planning::Costmap static_;
+  planning::DynamicLayer layer_;
+  planning::AStarPlanner planner_;
+  control::DwaController dwa_;
+  control::OscillationDetector oscillation_;
+  control::ProgressChecker progress_;
+  control::RotateRecovery rotate_;
+  control::BackUpRecovery backup_;
+
+  NavPhase phase_ = NavPhase::Idle;
+  FailureReason reason_ = FailureReason::None;
+  std::string detail_;
+  std::vector<Goal> goals_;
+  std::size_t goal_index_ = 0;
+  std::vector<Eigen::Vector2d> path_;
+  double request_start_s_ = -1, last_blocked_check_s_ = -1e9, last_plan_s_ = -1e9;
+  int no_legal_cycles_ = 0, recoveries_in_row_ = 0;
+  bool backing_up_ = false;  ///< which recovery is running
+  common::Pose2 T_map_recovered_;
+  NavStats stats_;
+};
+
+}  // namespace slamnav::navigation

@@ -1,0 +1,80 @@
+// The navigator's own settings ([navigator]) and everything it reads from an
+// INI: one section per component, loaded strictly by loadNavigatorConfig().
+#pragma once
+
+#include "slamnav/config/Field.h"
+#include "slamnav/control/BackUpRecovery.h"
+#include "slamnav/control/CriticParams.h"
+#include "slamnav/control/DwaParams.h"
+#include "slamnav/control/OscillationDetector.h"
+#include "slamnav/control/ProgressChecker.h"
+#include "slamnav/control/RotateRecovery.h"
+#include "slamnav/planning/AStarPlanner.h"
+#include "slamnav/planning/DynamicLayer.h"
+#include "slamnav/planning/InflationLayer.h"
+#include "slamnav/planning/PathSmoother.h"
+
+namespace slamnav::config {
+class Loader;
+}
+
+namespace slamnav::navigation {
+
+struct NavigatorParams {
+  /// The costmap is inflated for the circumscribed radius + this, so paths the
+  /// planner finds are paths the controller (scan margin, centre-sampled cells) accepts.
+  double planning_margin_m = 0.075;
+  double local_window_m = 8.0;          ///< controller's rolling costmap
+  double blocked_check_period_s = 0.5;  ///< how often the path is checked against the live costmap
+  double replan_period_s = 0.0;         ///< unconditional replanning period (0 = only when blocked)
+  int max_no_legal_cycles = 10;         ///< cycles without a legal rollout before recovering
+  int max_recoveries = 6;               ///< consecutive recoveries without progress before "stuck"
+  double recovery_reset_m = 1.0;        ///< travel after a recovery that resets the count
+  double time_limit_s = 0.0;            ///< whole-request budget (0 = none)
+  int scan_bins = 360;                  ///< bearing bins of the pseudo-scan built from obstacle points
+  bool use_robot_limits = true;         ///< take DWA/recovery limits from the robot model
+
+  template <class V>
+  void visit(V& v) {
+    v.field("planning_margin_m", planning_margin_m, "inflation beyond the circumscribed radius",
+            config::nonNegative());
+    v.field("local_window_m", local_window_m, "size of the controller's rolling costmap", config::positive());
+    v.field("blocked_check_period_s", blocked_check_period_s, "period of the blocked-path check",
+            config::positive());
+    v.field("replan_period_s", replan_period_s, "unconditional replanning period, 0 = only when blocked",
+            config::nonNegative());
+    v.field("max_no_legal_cycles", max_no_legal_cycles, "cycles without a legal rollout before recovering",
+            config::between(1, 10000));
+    v.field("max_recoveries", max_recoveries, "consecutive recoveries before failing as stuck",
+            config::between(0, 1000));
+    v.field("recovery_reset_m", recovery_reset_m, "travel after a recovery that resets the count",
+            config::positive());
+    v.field("time_limit_s", time_limit_s, "budget of one request, 0 = none", config::nonNegative());
+    v.field("scan_bins", scan_bins, "bearing bins of the pseudo-scan fed to the dynamic layer",
+            config::between(8, 100000));
+    v.field("use_robot_limits", use_robot_limits, "take velocity/acceleration limits from the robot model");
+  }
+  void validate() const {}
+};
+
+/// Every section the navigator reads.
+struct NavigatorConfig {
+  NavigatorParams navigator;
+  planning::InflationParams inflation;
+  planning::DynamicLayerParams dynamic_layer;
+  planning::AStarParams astar;
+  planning::PathSmootherParams smoother;
+  control::DwaParams dwa;
+  control::CriticParams critics;
+  control::OscillationParams oscillation;
+  control::ProgressCheckerParams progress;
+  control::RotateRecoveryParams rotate_recovery;
+  control::BackUpRecoveryParams backup_recovery;
+};
+
+/// Loads [navigator] [inflation] [dynamic_layer] [astar] [smoother] [dwa]
+/// [critics] [oscillation] [progress] [rotate_recovery] [backup_recovery]
+/// strictly (missing sections keep defaults) and calls loader.finish().
+NavigatorConfig loadNavigatorConfig(config::Loader& loader);
+
+}  // namespace slamnav::navigation

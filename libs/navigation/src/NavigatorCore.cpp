@@ -1,0 +1,210 @@
+#include "slamnav/navigation/NavigatorCore.h"
+
+#include "slamnav/control/CollisionChecker.h"
+#include "slamnav/navigation/PseudoScan.h"
+#include "slamnav/planning/CostmapWindow.h"
+#include "slamnav/planning/InflationLayer.h"
+#include "slamnav/planning/PathBlocked.h"
+#include "slamnav/planning/PathSmoother.h"
+
+namespace slamnav::navigation {
+
+std::string toString(NavPhase p) {
+  switch (p) {
+    case NavPhase::Idle: return "idle";
+    case NavPhase::Planning: return "planning";
+    case NavPhase::Following: return "following";
+    case NavPhase::Recovering: return "recovering";
+    case NavPhase::Arrived: return "arrived";
+    case NavPhase::Failed: return "failed";
+  }
+  return "?";
+}
+
+std::string toString(FailureReason r) {
+  switch (r) {
+    case FailureReason::None: return "none";
+    case FailureReason::StartOccupied: return "start occupied";
+    case FailureReason::GoalOccupied: return "goal occupied";
+    case FailureReason::NoPath: return "no path";
+    case FailureReason::TimedOut: return "timed out";
+    case FailureReason::Stuck: return "stuck";
+  }
+  return "?";
+}
+
+namespace {
+
+FailureReason reasonOf(planning::PlanStatus s) {
+  using S = planning::PlanStatus;
+  switch (s) {
+    case S::StartOutsideMap:
+    case S::StartOccupied: return FailureReason::StartOccupied;
+    case S::GoalOutsideMap:
+    case S::GoalOccupied: return FailureReason::GoalOccupied;
+    case S::TimedOut: return FailureReason::TimedOut;
+    default: return FailureReason::NoPath;
+  }
+}
+
+// The planner's costmap: inflated for the circumscribed circle + margin (see NavigatorParams).
+planning::Costmap planningCostmap(const planning::OccupancyGrid& map, const planning::Footprint& fp,
+                                  const NavigatorConfig& c) {
+  const auto fp_plan = planning::Footprint::circle(fp.circumscribedRadius() + c.navigator.planning_margin_m);
+  return planning::buildStaticCostmap(map, fp_plan, c.inflation);
+}
+
+}  // namespace
+
+NavigatorCore::NavigatorCore(const NavigatorConfig& config, const planning::OccupancyGrid& prior_map,
+                             const planning::Footprint& footprint)
+    : cfg_(config),
+      footprint_(footprint),
+      prior_(prior_map),
+      static_(planningCostmap(prior_map, footprint, config)),
+      layer_(static_, config.dynamic_layer),
+      planner_(config.astar),
+      dwa_(config.dwa, config.critics, footprint),
+      oscillation_(config.oscillation),
+      progress_(config.progress),
+      rotate_(config.rotate_recovery),
+      backup_(config.backup_recovery) {}
+
+void NavigatorCore::setGoals(std::vector<Goal> goals) {
+  goals_ = std::move(goals);
+  goal_index_ = 0;
+  path_.clear();
+  phase_ = goals_.empty() ? NavPhase::Idle : NavPhase::Planning;
+  reason_ = FailureReason::None;
+  detail_.clear();
+  request_start_s_ = -1;
+  no_legal_cycles_ = recoveries_in_row_ = 0;
+  oscillation_.reset();
+  progress_.reset();
+}
+
+NavOutput NavigatorCore::fail(FailureReason r, const std::string& detail) {
+  phase_ = NavPhase::Failed, reason_ = r, detail_ = detail;
+  return {phase_, reason_, detail_, {}};
+}
+
+// One cycle: 1. terminal phases stay put, 2. the request's time budget,
+// 3. the scan into the dynamic layer, 4. the phase's own step.
+NavOutput NavigatorCore::step(const NavInput& in) {
+  if (phase_ == NavPhase::Idle || phase_ == NavPhase::Arrived || phase_ == NavPhase::Failed)
+    return {phase_, reason_, detail_, {}};
+  ++stats_.cycles;
+  if (request_start_s_ < 0) request_start_s_ = in.stamp_s;
+  const double budget = cfg_.navigator.time_limit_s;
+  if (budget > 0 && in.stamp_s - request_start_s_ > budget)
+    return fail(FailureReason::TimedOut, "no arrival within " + std::to_string(budget) + " s");
+  layer_.addScan(pseudoScan(in.obstacles_base, in.T_map_base, in.stamp_s, cfg_.navigator.scan_bins,
+                            cfg_.dynamic_layer.clear_max_range_m));
+  layer_.decay(in.stamp_s);
+  switch (phase_) {
+    case NavPhase::Planning: return plan(in, planningCostmapNow(in.stamp_s));
+    case NavPhase::Following: return follow(in);
+    case NavPhase::Recovering: return recover(in);
+    default: return {phase_, reason_, detail_, {}};
+  }
+}
+
+// A* on the live costmap, on the static one when live obstacles close every way
+// (they move; the controller and the blocked check deal with them), then smoothing.
+NavOutput NavigatorCore::plan(const NavInput& in, const planning::Costmap& live) {
+  const Eigen::Vector2d goal = goals_[goal_index_].xy_map;
+  ++stats_.plans;
+  last_plan_s_ = last_blocked_check_s_ = in.stamp_s;
+  planning::PlanResult r = planner_.plan(live, in.T_map_base.translation(), goal);
+  const planning::Costmap* used = &live;
+  if (!r.ok() && r.status != planning::PlanStatus::TimedOut) {
+    r = planner_.plan(static_, in.T_map_base.translation(), goal);
+    used = &static_;
+  }
+  if (!r.ok())
+    return fail(reasonOf(r.status), "goal " + std::to_string(goal_index_) + ": " + planning::toString(r.status));
+  path_ = planning::smoothPath(r.points, *used, cfg_.smoother).points;
+  phase_ = NavPhase::Following;
+  return follow(in);
+}
+
+bool NavigatorCore::pathBlocked(const NavInput& in, planning::Costmap& live_out) {
+  live_out = layer_.apply(static_, in.stamp_s);
+  last_blocked_check_s_ = in.stamp_s;
+  const std::size_t from = control::closestPathIndex(path_, in.T_map_base.translation());
+  return planning::isPathBlocked(path_, live_out, from, cfg_.astar.allow_unknown);
+}
+
+// Arrival, replanning triggers (blocked path, optional clock), DWA, stuck detection.
+NavOutput NavigatorCore::follow(const NavInput& in) {
+  const Goal& goal = goals_[goal_index_];
+  if ((in.T_map_base.translation() - goal.xy_map).norm() <= goal.tolerance_m) {
+    if (++goal_index_ == goals_.size()) {
+      phase_ = NavPhase::Arrived;
+      return {phase_, FailureReason::None, "", {}};
+    }
+    phase_ = NavPhase::Planning;
+    return plan(in, planningCostmapNow(in.stamp_s));
+  }
+  const auto& nav = cfg_.navigator;
+  if (in.stamp_s - last_blocked_check_s_ >= nav.blocked_check_period_s) {
+    planning::Costmap live;
+    if (pathBlocked(in, live)) return ++stats_.blocked_replans, plan(in, planningCostmapNow(in.stamp_s));
+    if (nav.replan_period_s > 0 && in.stamp_s - last_plan_s_ >= nav.replan_period_s)
+      return plan(in, planningCostmapNow(in.stamp_s));
+  }
+  if ((in.T_map_base.translation() - T_map_recovered_.translation()).norm() > nav.recovery_reset_m)
+    recoveries_in_row_ = 0;
+  const planning::Costmap local =
+      layer_.apply(planning::extractWindow(static_, in.T_map_base.translation(), nav.local_window_m), in.stamp_s);
+  const control::ControlResult r = dwa_.computeCommand({in.T_map_base, in.velocity, path_, local, in.obstacles_base});
+  no_legal_cycles_ = r.status == control::ControlStatus::Ok ? 0 : no_legal_cycles_ + 1;
+  if (no_legal_cycles_ >= nav.max_no_legal_cycles) return startRecovery(in, "no legal trajectory");
+  if (oscillation_.update(in.stamp_s, r.cmd, in.T_map_base)) return startRecovery(in, "oscillating");
+  if (!progress_.update(in.T_map_base, in.stamp_s)) return startRecovery(in, "no progress");
+  return running(r.cmd);
+}
+
+NavOutput NavigatorCore::startRecovery(const NavInput& in, const std::string& why) {
+  if (recoveries_in_row_ >= cfg_.navigator.max_recoveries)
+    return fail(FailureReason::Stuck, why + " after " + std::to_string(recoveries_in_row_) + " recoveries");
+  ++recoveries_in_row_, ++stats_.recoveries;
+  backing_up_ = !backing_up_;  // alternate: back up first, then rotate, ...
+  if (backing_up_) backup_.start(in.T_map_base, in.stamp_s);
+  else rotate_.start(in.T_map_base, in.stamp_s);
+  phase_ = NavPhase::Recovering;
+  no_legal_cycles_ = 0;
+  return recover(in);
+}
+
+// The running recovery (each has its own time limit); when it ends, replan.
+NavOutput NavigatorCore::recover(const NavInput& in) {
+  const planning::Costmap local = layer_.apply(
+      planning::extractWindow(static_, in.T_map_base.translation(), cfg_.navigator.local_window_m), in.stamp_s);
+  const control::CollisionChecker checker(local, footprint_, in.T_map_base, in.obstacles_base,
+                                          cfg_.dwa.scan_margin_m);
+  const control::RecoveryStep s = backing_up_ ? backup_.step(in.T_map_base, in.velocity, in.stamp_s, checker)
+                                              : rotate_.step(in.T_map_base, in.velocity, in.stamp_s, checker);
+  if (s.status == control::RecoveryStatus::Running) return running(s.cmd);
+  T_map_recovered_ = in.T_map_base;
+  oscillation_.reset();
+  progress_.reset();
+  phase_ = NavPhase::Planning;
+  return plan(in, planningCostmapNow(in.stamp_s));
+}
+
+// The planner's live costmap: marked cells join the prior map as obstacles and
+// get the static inflation (the dynamic layer's own cost has no graded zone, so
+// A* would hug new obstacles at the inscribed radius), then the dynamic cost.
+planning::Costmap NavigatorCore::planningCostmapNow(double now_s) {
+  layer_.decay(now_s);
+  if (layer_.markCount() == 0) return static_;
+  planning::OccupancyGrid grid = prior_;
+  const auto& g = grid.geometry;
+  for (int cy = 0; cy < g.height; ++cy)
+    for (int cx = 0; cx < g.width; ++cx)
+      if (layer_.isMarked(cx, cy)) grid.at(cx, cy) = planning::OccupancyGrid::kOccupied;
+  return layer_.apply(planningCostmap(grid, footprint_, cfg_), now_s);
+}
+
+}  // namespace slamnav::navigation

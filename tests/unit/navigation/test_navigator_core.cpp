@@ -1,0 +1,176 @@
+// NavigatorCore's state machine on tiny inline worlds, with an ideal unicycle
+// and an ideal scan: no MRPT, no simulator.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <algorithm>
+#include <limits>
+
+#include "slamnav/navigation/NavigatorCore.h"
+
+using namespace slamnav;
+using namespace slamnav::navigation;
+
+namespace {
+
+// 10 m x 10 m room with walls, 5 cm cells.
+planning::OccupancyGrid room() {
+  planning::GridGeometry g;
+  g.width = g.height = 200;
+  planning::OccupancyGrid m(g, planning::OccupancyGrid::kFree);
+  for (int i = 0; i < 200; ++i)
+    for (int k : {0, 1, 198, 199}) m.at(i, k) = m.at(k, i) = planning::OccupancyGrid::kOccupied;
+  return m;
+}
+
+void box(planning::OccupancyGrid& m, double x0, double y0, double x1, double y1, bool hollow = false) {
+  const auto a = m.geometry.worldToCell({x0, y0}), b = m.geometry.worldToCell({x1, y1});
+  for (int y = a.y(); y <= b.y(); ++y)
+    for (int x = a.x(); x <= b.x(); ++x)
+      if (!hollow || y <= a.y() + 1 || y >= b.y() - 1 || x <= a.x() + 1 || x >= b.x() - 1)
+        m.at(x, y) = planning::OccupancyGrid::kOccupied;
+}
+
+// Echo points in the base frame of a 360-beam scan of `world` (ray marching).
+std::vector<Eigen::Vector2d> scan(const planning::OccupancyGrid& world, const common::Pose2& T) {
+  std::vector<Eigen::Vector2d> pts;
+  for (int k = 0; k < 360; ++k) {
+    const double a = k * M_PI / 180;
+    const Eigen::Vector2d dir(std::cos(T.yaw + a), std::sin(T.yaw + a));
+    for (double d = 0.05; d < 8.0; d += 0.025) {
+      const auto c = world.geometry.worldToCell(T.translation() + d * dir);
+      if (!world.geometry.inBounds(c) || world.at(c.x(), c.y()) >= 50) {
+        pts.emplace_back(d * std::cos(a), d * std::sin(a));
+        break;
+      }
+    }
+  }
+  return pts;
+}
+
+struct Drive {
+  std::vector<NavPhase> phases;  ///< distinct phases in order of appearance
+  NavOutput last;
+  common::Pose2 T;
+  int contacts = 0;
+};
+
+// Closed loop at 10 Hz; `moves` = false gives a robot that ignores commands.
+Drive drive(NavigatorCore& nav, const planning::OccupancyGrid& world, common::Pose2 T, double max_s,
+            bool moves = true) {
+  Drive d;
+  control::Velocity2 v;
+  const planning::Footprint fp = planning::Footprint::circle(0.25);
+  for (double t = 0; t < max_s; t += 0.1) {
+    d.last = nav.step({t, T, v, scan(world, T)});
+    if (d.phases.empty() || d.phases.back() != d.last.phase) d.phases.push_back(d.last.phase);
+    if (d.last.phase == NavPhase::Arrived || d.last.phase == NavPhase::Failed) break;
+    if (!moves) continue;
+    v = d.last.cmd;
+    T = control::rollout(T, v, 0.1, 0.1).poses.back();
+    for (const auto& p : scan(world, T)) d.contacts += fp.contains(p) ? 1 : 0;
+  }
+  d.T = T;
+  return d;
+}
+
+NavigatorConfig fastConfig() {
+  NavigatorConfig c;
+  c.dwa.max_v_mps = 0.8;
+  return c;
+}
+
+}  // namespace
+
+TEST(NavigatorCore, IdleThenPlanningThenFollowingThenArrived) {
+  const auto world = room();
+  NavigatorCore nav(fastConfig(), world, planning::Footprint::circle(0.25));
+  EXPECT_EQ(nav.phase(), NavPhase::Idle);
+  EXPECT_EQ(nav.step({0, {}, {}, {}}).phase, NavPhase::Idle);
+  nav.setGoals({{Eigen::Vector2d(8, 8), 0.25}});
+  EXPECT_EQ(nav.phase(), NavPhase::Planning);
+  const Drive d = drive(nav, world, common::Pose2(2, 2, 0), 60);
+  ASSERT_EQ(d.last.phase, NavPhase::Arrived) << toString(d.last.reason) << " " << d.last.detail;
+  EXPECT_EQ(d.phases.front(), NavPhase::Following);  // planned in the first cycle
+  EXPECT_LE((d.T.translation() - Eigen::Vector2d(8, 8)).norm(), 0.25);
+  EXPECT_EQ(d.contacts, 0);
+  EXPECT_EQ(nav.stats().plans, 1);
+  EXPECT_EQ(nav.step({100, d.T, {}, {}}).cmd.v_mps, 0.0);  // terminal phases stay put
+}
+
+TEST(NavigatorCore, VisitsGoalsInOrder) {
+  const auto world = room();
+  NavigatorCore nav(fastConfig(), world, planning::Footprint::circle(0.25));
+  nav.setGoals({{Eigen::Vector2d(8, 2), 0.3}, {Eigen::Vector2d(8, 8), 0.3}});
+  const Drive d = drive(nav, world, common::Pose2(2, 2, 0), 80);
+  ASSERT_EQ(d.last.phase, NavPhase::Arrived) << d.last.detail;
+  EXPECT_GE(nav.stats().plans, 2);
+}
+
+TEST(NavigatorCore, TypedFailures) {
+  auto world = room();
+  box(world, 4, 4, 6, 6);          // solid block
+  box(world, 7, 7, 9.5, 9.5, true);  // closed room
+  const planning::Footprint fp = planning::Footprint::circle(0.25);
+  struct Case {
+    common::Pose2 start;
+    Eigen::Vector2d goal;
+    FailureReason reason;
+  };
+  for (const Case& c : {Case{{2, 2, 0}, {5, 5}, FailureReason::GoalOccupied},
+                        Case{{5, 5, 0}, {2, 2}, FailureReason::StartOccupied},
+                        Case{{2, 2, 0}, {8.2, 8.2}, FailureReason::NoPath}}) {
+    NavigatorCore nav(fastConfig(), world, fp);
+    nav.setGoals({{c.goal, 0.3}});
+    const NavOutput out = nav.step({0, c.start, {}, {}});
+    EXPECT_EQ(out.phase, NavPhase::Failed);
+    EXPECT_EQ(out.reason, c.reason) << toString(out.reason) << ": " << out.detail;
+    EXPECT_EQ(out.cmd.v_mps, 0.0);
+  }
+}
+
+// Arrival after a blocked-path replan is checked on scenarios/blocked_replan.ini;
+// here the trigger: an unmapped wall seen by the scan makes the path blocked,
+// the navigator replans and the new path goes round the wall's end (the end
+// face is not seen yet, so the path may still graze it: the next checks fix that).
+TEST(NavigatorCore, ReplansWhenTheScanShowsTheWayBlocked) {
+  const auto prior = room();
+  auto world = prior;
+  box(world, 0, 4.9, 6.0, 5.1);  // a wall the map does not have, gap on the right
+  NavigatorCore nav(fastConfig(), prior, planning::Footprint::circle(0.25));
+  nav.setGoals({{Eigen::Vector2d(3, 8), 0.3}});
+  const Drive d = drive(nav, world, common::Pose2(3, 2, M_PI / 2), 5);
+  EXPECT_NE(d.last.phase, NavPhase::Failed) << d.last.detail;
+  EXPECT_GE(nav.stats().blocked_replans, 1);
+  EXPECT_EQ(d.contacts, 0);
+  double max_x = 0;
+  for (const auto& p : nav.path()) max_x = std::max(max_x, p.x());
+  EXPECT_GT(max_x, 6.0);  // round the wall's end
+}
+
+TEST(NavigatorCore, RobotThatDoesNotMoveEndsStuckAfterTimeLimitedRecoveries) {
+  const auto world = room();
+  NavigatorConfig c = fastConfig();
+  c.progress.time_allowance_s = 1.0;
+  c.navigator.max_recoveries = 2;
+  c.rotate_recovery.time_limit_s = 1.0;
+  c.backup_recovery.time_limit_s = 1.0;
+  NavigatorCore nav(c, world, planning::Footprint::circle(0.25));
+  nav.setGoals({{Eigen::Vector2d(8, 8), 0.3}});
+  const Drive d = drive(nav, world, common::Pose2(2, 2, 0), 30, /*moves=*/false);
+  EXPECT_EQ(d.last.phase, NavPhase::Failed);
+  EXPECT_EQ(d.last.reason, FailureReason::Stuck) << d.last.detail;
+  EXPECT_EQ(nav.stats().recoveries, 2);
+  EXPECT_NE(std::find(d.phases.begin(), d.phases.end(), NavPhase::Recovering), d.phases.end());
+}
+
+TEST(NavigatorCore, RequestTimeLimit) {
+  const auto world = room();
+  NavigatorConfig c = fastConfig();
+  c.navigator.time_limit_s = 2.0;
+  NavigatorCore nav(c, world, planning::Footprint::circle(0.25));
+  nav.setGoals({{Eigen::Vector2d(8, 8), 0.3}});
+  const Drive d = drive(nav, world, common::Pose2(2, 2, 0), 10);
+  EXPECT_EQ(d.last.phase, NavPhase::Failed);
+  EXPECT_EQ(d.last.reason, FailureReason::TimedOut);
+}

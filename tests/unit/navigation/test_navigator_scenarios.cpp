@@ -1,0 +1,50 @@
+// The navigator through the scenario runner (MRPT robot interface over our
+// simulator) on shipped scenarios, with the shipped configuration.
+#include <gtest/gtest.h>
+
+#include "slamnav/config/Loader.h"
+#include "slamnav/navigation/SlamnavNavigator.h"
+#include "slamnav/sim/ScenarioRunner.h"
+
+using namespace slamnav;
+
+namespace {
+sim::RunResult run(const std::string& name) {
+  config::Loader l(config::IniFile::load(std::string(SLAMNAV_SOURCE_DIR) + "/ini/navigate.ini"));
+  const auto cfg = navigation::loadNavigatorConfig(l);
+  const auto s = sim::loadScenario(std::string(SLAMNAV_SOURCE_DIR) + "/scenarios/" + name + ".ini");
+  sim::RunOptions o;
+  o.write_rawlog = o.write_image = false;
+  return sim::runScenario(s, navigation::slamnavFactory(cfg), o);
+}
+}  // namespace
+
+TEST(NavigatorScenarios, OpenSpaceArrivesWithoutCollision) {
+  const auto r = run("open_space");
+  EXPECT_EQ(r.outcome, "arrived") << r.reason;
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_LE(r.final_goal_error_m, 0.3);
+  ASSERT_TRUE(r.pathRatio());
+  EXPECT_LT(*r.pathRatio(), 1.3);
+}
+
+TEST(NavigatorScenarios, OfficeCorridorsArrivesWithoutCollision) {
+  const auto r = run("office_corridors");
+  EXPECT_EQ(r.outcome, "arrived") << r.reason;
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_TRUE(r.expected);
+}
+
+TEST(NavigatorScenarios, BlockedRouteIsReplannedAndArrives) {
+  const auto r = run("blocked_replan");
+  EXPECT_EQ(r.outcome, "arrived") << r.reason;
+  EXPECT_EQ(r.collisions, 0);
+}
+
+TEST(NavigatorScenarios, UnreachableGoalFailsWithNoPath) {
+  const auto r = run("unreachable_goal");
+  EXPECT_EQ(r.outcome, "failed");
+  EXPECT_EQ(r.reason.rfind("no path", 0), 0u) << r.reason;
+  EXPECT_TRUE(r.expected);
+  EXPECT_LT(r.time_s, 1.0);  // gives up at once, not at the time limit
+}
