@@ -49,9 +49,10 @@ FailureReason reasonOf(planning::PlanStatus s) {
 
 // The planner's costmap: inflated for the circumscribed circle + margin (see NavigatorParams).
 planning::Costmap planningCostmap(const planning::OccupancyGrid& map, const planning::Footprint& fp,
-                                  const NavigatorConfig& c) {
-  const auto fp_plan = planning::Footprint::circle(fp.circumscribedRadius() + c.navigator.planning_margin_m);
-  return planning::buildStaticCostmap(map, fp_plan, c.inflation);
+                                  const NavigatorConfig& c, bool narrow) {
+  const double r = narrow ? fp.inscribedRadius() + c.navigator.narrow_margin_m
+                          : fp.circumscribedRadius() + c.navigator.planning_margin_m;
+  return planning::buildStaticCostmap(map, planning::Footprint::circle(r), c.inflation);
 }
 
 }  // namespace
@@ -61,7 +62,7 @@ NavigatorCore::NavigatorCore(const NavigatorConfig& config, const planning::Occu
     : cfg_(config),
       footprint_(footprint),
       prior_(prior_map),
-      static_(planningCostmap(prior_map, footprint, config)),
+      static_(planningCostmap(prior_map, footprint, config, false)),
       layer_(static_, config.dynamic_layer),
       planner_(config.astar),
       dwa_(config.dwa, config.critics, footprint),
@@ -112,20 +113,31 @@ NavOutput NavigatorCore::step(const NavInput& in) {
 // A* on the live costmap, on the static one when live obstacles close every way
 // (they move; the controller and the blocked check deal with them), then smoothing.
 NavOutput NavigatorCore::plan(const NavInput& in, const planning::Costmap& live) {
-  const Eigen::Vector2d goal = goals_[goal_index_].xy_map;
   ++stats_.plans;
   last_plan_s_ = last_blocked_check_s_ = in.stamp_s;
-  planning::PlanResult r = planner_.plan(live, in.T_map_base.translation(), goal);
-  const planning::Costmap* used = &live;
-  if (!r.ok() && r.status != planning::PlanStatus::TimedOut) {
-    r = planner_.plan(static_, in.T_map_base.translation(), goal);
-    used = &static_;
-  }
+  const planning::Costmap* used = nullptr;
+  const planning::PlanResult r = planWithFallbacks(in, live, used);
   if (!r.ok())
     return fail(reasonOf(r.status), "goal " + std::to_string(goal_index_) + ": " + planning::toString(r.status));
   path_ = planning::smoothPath(r.points, *used, cfg_.smoother).points;
   phase_ = NavPhase::Following;
   return follow(in);
+}
+
+// Live costmap, then the static one, then (once, for good) the static one
+// rebuilt for the inscribed radius. `used` is the costmap the path was found on.
+planning::PlanResult NavigatorCore::planWithFallbacks(const NavInput& in, const planning::Costmap& live,
+                                                      const planning::Costmap*& used) {
+  const Eigen::Vector2d from = in.T_map_base.translation(), goal = goals_[goal_index_].xy_map;
+  planning::PlanResult r = planner_.plan(live, from, goal);
+  used = &live;
+  if (r.ok() || r.status == planning::PlanStatus::TimedOut) return r;
+  r = planner_.plan(static_, from, goal);
+  used = &static_;
+  if (r.ok() || narrowed_ || r.status == planning::PlanStatus::TimedOut) return r;
+  narrowed_ = true;
+  static_ = planningCostmap(prior_, footprint_, cfg_, true);
+  return planner_.plan(static_, from, goal);
 }
 
 bool NavigatorCore::pathBlocked(const NavInput& in, planning::Costmap& live_out) {
@@ -204,7 +216,7 @@ planning::Costmap NavigatorCore::planningCostmapNow(double now_s) {
   for (int cy = 0; cy < g.height; ++cy)
     for (int cx = 0; cx < g.width; ++cx)
       if (layer_.isMarked(cx, cy)) grid.at(cx, cy) = planning::OccupancyGrid::kOccupied;
-  return layer_.apply(planningCostmap(grid, footprint_, cfg_), now_s);
+  return layer_.apply(planningCostmap(grid, footprint_, cfg_, narrowed_), now_s);
 }
 
 }  // namespace slamnav::navigation

@@ -35,6 +35,12 @@ TEST(NavigatorScenarios, OfficeCorridorsArrivesWithoutCollision) {
   EXPECT_TRUE(r.expected);
 }
 
+TEST(NavigatorScenarios, PolygonRobotThroughOfficeDoorsArrives) {
+  const auto r = run("polygon_footprint");  // needs the narrow (inscribed-radius) costmap
+  EXPECT_EQ(r.outcome, "arrived") << r.reason;
+  EXPECT_EQ(r.collisions, 0);
+}
+
 TEST(NavigatorScenarios, BlockedRouteIsReplannedAndArrives) {
   const auto r = run("blocked_replan");
   EXPECT_EQ(r.outcome, "arrived") << r.reason;

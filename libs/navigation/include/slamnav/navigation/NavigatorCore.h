@@ -77,6 +77,7 @@ class NavigatorCore {
   bool pathBlocked(const NavInput& in, planning::Costmap& live_out);
   NavOutput running(const control::Velocity2& cmd) const { return {phase_, FailureReason::None, "", cmd}; }
   planning::Costmap planningCostmapNow(double now_s);
+  planning::PlanResult planWithFallbacks(const NavInput& in, const planning::Costmap& live, const planning::Costmap*& used);
 
   NavigatorConfig cfg_;
   planning::Footprint footprint_;
@@ -98,6 +99,7 @@ class NavigatorCore {
   std::vector<Eigen::Vector2d> path_;
   double request_start_s_ = -1, last_blocked_check_s_ = -1e9, last_plan_s_ = -1e9;
   int no_legal_cycles_ = 0, recoveries_in_row_ = 0;
+  bool narrowed_ = false;  ///< static_ was rebuilt for the inscribed radius
   bool backing_up_ = false;  ///< which recovery is running
   common::Pose2 T_map_recovered_;
   NavStats stats_;

@@ -24,6 +24,10 @@ struct NavigatorParams {
   /// The costmap is inflated for the circumscribed radius + this, so paths the
   /// planner finds are paths the controller (scan margin, centre-sampled cells) accepts.
   double planning_margin_m = 0.075;
+  /// When no path exists with the above, the costmap is rebuilt once for the
+  /// inscribed radius + this (narrow doors, polygon robots); the controller
+  /// then relies on its exact footprint check.
+  double narrow_margin_m = 0.0;
   double local_window_m = 8.0;          ///< controller's rolling costmap
   double blocked_check_period_s = 0.5;  ///< how often the path is checked against the live costmap
   double replan_period_s = 0.0;         ///< unconditional replanning period (0 = only when blocked)
@@ -37,6 +41,8 @@ struct NavigatorParams {
   template <class V>
   void visit(V& v) {
     v.field("planning_margin_m", planning_margin_m, "inflation beyond the circumscribed radius",
+            config::nonNegative());
+    v.field("narrow_margin_m", narrow_margin_m, "inflation beyond the inscribed radius when nothing else passes",
             config::nonNegative());
     v.field("local_window_m", local_window_m, "size of the controller's rolling costmap", config::positive());
     v.field("blocked_check_period_s", blocked_check_period_s, "period of the blocked-path check",
