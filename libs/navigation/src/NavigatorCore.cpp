@@ -1,5 +1,7 @@
 #include "slamnav/navigation/NavigatorCore.h"
 
+#include <algorithm>
+
 #include "slamnav/control/CollisionChecker.h"
 #include "slamnav/navigation/PseudoScan.h"
 #include "slamnav/planning/CostmapWindow.h"
@@ -134,9 +136,15 @@ planning::PlanResult NavigatorCore::planWithFallbacks(const NavInput& in, const 
   if (r.ok() || r.status == planning::PlanStatus::TimedOut) return r;
   r = planner_.plan(static_, from, goal);
   used = &static_;
-  if (r.ok() || narrowed_ || r.status == planning::PlanStatus::TimedOut) return r;
+  // Narrow only for a map without a wide enough way, not for a robot that
+  // ended up close to a wall (start occupied): that is what recoveries are for.
+  const bool map_too_tight = r.status == planning::PlanStatus::NoPath || r.status == planning::PlanStatus::GoalOccupied;
+  if (r.ok() || narrowed_ || !map_too_tight) return r;
   narrowed_ = true;
   static_ = planningCostmap(prior_, footprint_, cfg_, true);
+  control::DwaParams dwa = cfg_.dwa;
+  dwa.scan_margin_m = std::min(dwa.scan_margin_m, cfg_.navigator.narrow_scan_margin_m);
+  dwa_ = control::DwaController(dwa, cfg_.critics, footprint_);
   return planner_.plan(static_, from, goal);
 }
 
@@ -194,7 +202,7 @@ NavOutput NavigatorCore::recover(const NavInput& in) {
   const planning::Costmap local = layer_.apply(
       planning::extractWindow(static_, in.T_map_base.translation(), cfg_.navigator.local_window_m), in.stamp_s);
   const control::CollisionChecker checker(local, footprint_, in.T_map_base, in.obstacles_base,
-                                          cfg_.dwa.scan_margin_m);
+                                          dwa_.params().scan_margin_m);
   const control::RecoveryStep s = backing_up_ ? backup_.step(in.T_map_base, in.velocity, in.stamp_s, checker)
                                               : rotate_.step(in.T_map_base, in.velocity, in.stamp_s, checker);
   if (s.status == control::RecoveryStatus::Running) return running(s.cmd);
@@ -205,12 +213,13 @@ NavOutput NavigatorCore::recover(const NavInput& in) {
   return plan(in, planningCostmapNow(in.stamp_s));
 }
 
-// The planner's live costmap: marked cells join the prior map as obstacles and
-// get the static inflation (the dynamic layer's own cost has no graded zone, so
-// A* would hug new obstacles at the inscribed radius), then the dynamic cost.
+// The planner's live costmap: static + dynamic layer; with inflate_marks the
+// marked cells also join the prior map as obstacles and get the static
+// inflation (the dynamic layer's own cost has no graded zone, so A* hugs new
+// obstacles at the inscribed radius).
 planning::Costmap NavigatorCore::planningCostmapNow(double now_s) {
   layer_.decay(now_s);
-  if (layer_.markCount() == 0) return static_;
+  if (!cfg_.navigator.inflate_marks || layer_.markCount() == 0) return layer_.apply(static_, now_s);
   planning::OccupancyGrid grid = prior_;
   const auto& g = grid.geometry;
   for (int cy = 0; cy < g.height; ++cy)

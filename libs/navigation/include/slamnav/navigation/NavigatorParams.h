@@ -28,6 +28,11 @@ struct NavigatorParams {
   /// inscribed radius + this (narrow doors, polygon robots); the controller
   /// then relies on its exact footprint check.
   double narrow_margin_m = 0.0;
+  double narrow_scan_margin_m = 0.02;  ///< the controller's scan margin once narrowed
+  /// Plan around live marks with the static inflation. Keeps paths off the
+  /// corners of unmapped walls, but swerves widely round pedestrians (measured:
+  /// 1 collision episode in crossing_pedestrians with it, 0 without).
+  bool inflate_marks = false;
   double local_window_m = 8.0;          ///< controller's rolling costmap
   double blocked_check_period_s = 0.5;  ///< how often the path is checked against the live costmap
   double replan_period_s = 0.0;         ///< unconditional replanning period (0 = only when blocked)
@@ -44,6 +49,9 @@ struct NavigatorParams {
             config::nonNegative());
     v.field("narrow_margin_m", narrow_margin_m, "inflation beyond the inscribed radius when nothing else passes",
             config::nonNegative());
+    v.field("narrow_scan_margin_m", narrow_scan_margin_m, "controller scan margin once the costmap is narrowed",
+            config::nonNegative());
+    v.field("inflate_marks", inflate_marks, "plan around live marks with the static inflation");
     v.field("local_window_m", local_window_m, "size of the controller's rolling costmap", config::positive());
     v.field("blocked_check_period_s", blocked_check_period_s, "period of the blocked-path check",
             config::positive());
