@@ -5,7 +5,7 @@
 
 using namespace slamnav;
 
-TEST(NavigatorConfig, ShippedDefaultsEqualTheBuiltInOnes) {
+TEST(NavigatorConfig, ShippedConfigLoadsStrictly) {
   config::Loader l(config::IniFile::load(std::string(SLAMNAV_SOURCE_DIR) + "/ini/navigate.ini"));
   const auto c = navigation::loadNavigatorConfig(l);
   const navigation::NavigatorConfig d;
