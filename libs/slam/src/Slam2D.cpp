@@ -48,7 +48,9 @@ ScanOutcome Slam2D::addScan(const odometry::PolarScan& scan, const std::optional
   if (out.keyframe) {
     kf_scans_.push_back(stats_.scans);
     addKeyframe(odo.T_odom_base, points, scan.stamp_s);
-    if (config_.loop_closure.enabled) out.loops_accepted = closeLoops(graph_.size() - 1, scan.stamp_s);
+    const std::size_t k = graph_.size() - 1;
+    if (config_.loop_closure.enabled && k % config_.loop_closure.every_keyframes == 0)
+      out.loops_accepted = closeLoops(k, scan.stamp_s);
   }
   if (config_.refinement.enabled) {
     scan_points_.push_back(points);
@@ -81,7 +83,7 @@ std::size_t Slam2D::closeLoops(std::size_t k, double stamp_s) {
   if (k % config_.loop_candidates.covariance_every_keyframes == 0 || !current_cov_)
     if (auto c = graph_.positionCovariance(k)) current_cov_ = *c;
   std::vector<KeyframeSummary> summaries(graph_.size());
-  for (std::size_t i = 0; i < graph_.size(); ++i) summaries[i] = {graph_.pose(i), kf_path_m_[i], {}};
+  for (std::size_t i = 0; i < graph_.size(); ++i) summaries[i] = {graph_.pose(i), kf_path_m_[i], Eigen::Matrix2d::Zero()};
   if (current_cov_) summaries[k].cov_xy = *current_cov_;
   const double sigma_m = current_cov_ ? std::sqrt(std::max(0.0, current_cov_->trace())) : 0.0;
   std::size_t accepted = 0;
