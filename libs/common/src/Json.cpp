@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace slamnav::common {
 
@@ -75,7 +76,11 @@ void Json::write(std::string& out, int indent, int depth) const {
     case Type::Bool: out += b_ ? "true" : "false"; break;
     case Type::Integer: out += std::to_string(int_); break;
     case Type::Number:
-      std::snprintf(buf, sizeof buf, "%.10g", num_);
+      // Shortest text that reads back as the same double (UNIX stamps need 16 digits).
+      for (int prec = 10; prec <= 17; ++prec) {
+        std::snprintf(buf, sizeof buf, "%.*g", prec, num_);
+        if (std::strtod(buf, nullptr) == num_) break;
+      }
       out += buf;
       break;
     case Type::String: escape(out, str_); break;

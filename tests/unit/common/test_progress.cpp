@@ -36,3 +36,10 @@ TEST(Json, DumpsNestedDocumentsInOrderAndEscapes) {
             "{\"name\":\"a \\\"quoted\\\"\\nline\",\"count\":3,\"ratio\":0.5,\"bad\":null,\"ok\":true,"
             "\"list\":[1,2,{\"x\":1.25}]}");
 }
+
+TEST(Json, NumbersReadBackExactly) {
+  Json j = Json::object();
+  j["stamp"] = 1137834225.713386;
+  j["small"] = 0.1;
+  EXPECT_EQ(j.dump(0), "{\"stamp\":1137834225.713386,\"small\":0.1}");
+}
