@@ -50,7 +50,6 @@ void KeyframeGraph2D::addLoop(std::size_t from, std::size_t to, const Pose2& T,
                                                                 Eigen::Vector3d(T.x, T.y, T.yaw), info,
                                                                 backend::FactorRole::LoopClosure),
                  loop_kernel_);
-  ++loops_;
 }
 
 void KeyframeGraph2D::refreshPoses(const backend::PoseGraph& g) {

@@ -14,10 +14,13 @@ using odometry::Points2;
 
 void LoopClosureParams::validate() const {}
 
+std::pair<std::size_t, std::size_t> submapWindow(std::size_t center, std::size_t half_width, std::size_t count) {
+  return {center > half_width ? center - half_width : 0, std::min(count - 1, center + half_width)};
+}
+
 Points2 buildSubmap(const std::vector<Points2>& kf_points, const std::vector<Pose2>& T_map_kf, std::size_t center,
                     std::size_t half_width, double voxel_m) {
-  const std::size_t lo = center > half_width ? center - half_width : 0;
-  const std::size_t hi = std::min(kf_points.size() - 1, center + half_width);
+  const auto [lo, hi] = submapWindow(center, half_width, kf_points.size());
   const Pose2 T_center_map = T_map_kf[center].inverse();
   Points2 out;
   for (std::size_t j = lo; j <= hi; ++j) {

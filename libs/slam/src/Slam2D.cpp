@@ -46,7 +46,6 @@ ScanOutcome Slam2D::addScan(const odometry::PolarScan& scan, const std::optional
   assembler_.addScan(scan.stamp_s, odo.T_odom_base, out.keyframe);
   // 4. Keyframe into the graph, then look for loops to it.
   if (out.keyframe) {
-    kf_scans_.push_back(stats_.scans);
     addKeyframe(odo.T_odom_base, points, scan.stamp_s);
     const std::size_t k = graph_.size() - 1;
     if (config_.loop_closure.enabled && k % config_.loop_closure.every_keyframes == 0)
@@ -61,16 +60,17 @@ ScanOutcome Slam2D::addScan(const odometry::PolarScan& scan, const std::optional
 }
 
 void Slam2D::addKeyframe(const Pose2& T_odom_base, const Points2& points, double stamp_s) {
-  if (kf_odom_.empty()) {
+  // The assembler already holds this keyframe; the previous one is next to last.
+  const std::size_t count = assembler_.keyframeCount();
+  if (count == 1) {
     graph_.addKeyframe(T_odom_base);
   } else {
-    const std::size_t prev = kf_odom_.size() - 1;
-    const Pose2 T_prev_cur = common::between(kf_odom_.back(), T_odom_base);
+    const std::size_t prev = count - 2;
+    const Pose2 T_prev_cur = common::between(assembler_.keyframeOdomPose(prev), T_odom_base);
     graph_.addKeyframe(graph_.pose(prev) * T_prev_cur);
     graph_.addOdometry(prev, prev + 1, T_prev_cur);
     graph_.update();  // places the new pose by composition: no solve
   }
-  kf_odom_.push_back(T_odom_base);
   kf_points_.push_back(points);
   kf_path_m_.push_back(path_m_);
   kf_stamps_.push_back(stamp_s);

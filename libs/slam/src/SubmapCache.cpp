@@ -34,8 +34,7 @@ SubmapCache::SubmapCache(std::size_t half_width, double voxel_m, double normal_r
 
 std::vector<Pose2> SubmapCache::relativePoses(const std::vector<Pose2>& T_map_kf, std::size_t center,
                                               std::size_t count) const {
-  const std::size_t lo = center > half_width_ ? center - half_width_ : 0;
-  const std::size_t hi = std::min(count - 1, center + half_width_);
+  const auto [lo, hi] = submapWindow(center, half_width_, count);
   std::vector<Pose2> rel;
   const Pose2 inv = T_map_kf[center].inverse();
   for (std::size_t j = lo; j <= hi; ++j) rel.push_back(inv * T_map_kf[j]);

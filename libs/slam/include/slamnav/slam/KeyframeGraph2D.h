@@ -55,7 +55,7 @@ class KeyframeGraph2D {
   std::optional<Eigen::Matrix2d> positionCovariance(std::size_t k);
 
   std::size_t size() const { return poses_.size(); }
-  std::size_t loopCount() const { return loops_; }
+  std::size_t loopCount() const { return loop_factors_.size(); }
   const common::Pose2& pose(std::size_t k) const { return poses_.at(k); }
   const std::vector<common::Pose2>& poses() const { return poses_; }
   /// Per loop edge: the IRLS weight of its kernel at the current estimate (1 = fully trusted).
@@ -70,7 +70,6 @@ class KeyframeGraph2D {
   std::unique_ptr<backend::PoseGraph> batch_;  ///< the graph after a batch solve (until the next change)
   std::vector<common::Pose2> poses_;
   std::vector<std::size_t> loop_factors_;
-  std::size_t loops_ = 0;
   std::shared_ptr<const backend::RobustKernel> odom_kernel_, loop_kernel_;
 };
 

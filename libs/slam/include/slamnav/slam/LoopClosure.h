@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "slamnav/common/Pose2.h"
@@ -43,6 +44,9 @@ struct LoopDecision {
   double fitness_m = 0, overlap = 0;
   double correction_m = 0, correction_deg = 0;  ///< vs. the estimate before the match
 };
+
+/// First and last keyframe of the submap around `center` among `count` keyframes.
+std::pair<std::size_t, std::size_t> submapWindow(std::size_t center, std::size_t half_width, std::size_t count);
 
 /// Points of keyframes [center − w, center + w] in the frame of `center`.
 odometry::Points2 buildSubmap(const std::vector<odometry::Points2>& keyframe_points_base,

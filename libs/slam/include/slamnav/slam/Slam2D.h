@@ -52,8 +52,6 @@ class Slam2D {
   const std::vector<LoopRecord>& loops() const { return loops_; }
   const KeyframeGraph2D& graph() const { return graph_; }
   const std::vector<odometry::Points2>& keyframePoints() const { return kf_points_; }
-  /// Index (in input order) of the scan behind each keyframe.
-  const std::vector<std::size_t>& keyframeScans() const { return kf_scans_; }
   const Slam2DStats& stats() const { return stats_; }
 
  private:
@@ -70,9 +68,7 @@ class Slam2D {
   TrajectoryAssembler assembler_;
   SubmapCache submaps_;
   std::vector<odometry::Points2> kf_points_;
-  std::vector<common::Pose2> kf_odom_;
   std::vector<double> kf_path_m_, kf_stamps_;
-  std::vector<std::size_t> kf_scans_;
   std::vector<LoopRecord> loops_;
   std::vector<odometry::Points2> scan_points_;  ///< every scan, for the final refinement
   std::vector<std::size_t> scan_keyframe_;      ///< keyframe whose submap refines each scan
