@@ -1,0 +1,89 @@
+// Internal: the SE(3) Gauss-Newton loop shared by ICP and NDT, with the prior
+// as an extra residual and degeneracy-aware steps (solution remapping: Zhang,
+// Kaess & Singh, "On degeneracy of optimization-based state estimation
+// problems", ICRA 2016). Perturbation: T * (Exp(phi), rho), tangent (rho, phi).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "slamnav/odometry3d/Registration3D.h"
+
+namespace slamnav::odometry3d::detail {
+
+struct LinearSystem6 {
+  Matrix6d H = Matrix6d::Zero();
+  Vector6d g = Vector6d::Zero();
+  std::size_t pairs = 0;
+  Matrix6d H_plane = Matrix6d::Zero();  ///< the point-to-plane part: what the geometry constrains
+  std::size_t plane_pairs = 0;
+  double sum2_plane = 0;  ///< squared point-to-plane residuals
+  double sum2_point = 0;  ///< squared nearest-neighbour distances
+};
+
+struct Step6 {
+  Vector6d delta = Vector6d::Zero();
+  int degenerate_dims = 0;
+  Matrix6d basis = Matrix6d::Zero();
+};
+
+/// T * (Exp(phi), rho).
+Eigen::Isometry3d plus(const Eigen::Isometry3d& T, const Vector6d& d);
+/// d with plus(A, d) = B.
+Vector6d minus(const Eigen::Isometry3d& A, const Eigen::Isometry3d& B);
+/// RMS norm of the source points (lever arm of a rotation; scales the tangent).
+double rmsRadius(const Eigen::Matrix3Xf& pts);
+
+/// Degenerate directions of the geometry part H_geom (scaled tangent
+/// diag(1,1,1,L,L,L)): eigenvalue <= ratio * largest. Then a Gauss-Newton step
+/// of H d = -g restricted to the others.
+Step6 solveStep(const Matrix6d& H, const Vector6d& g, const Matrix6d& H_geom, double L, double ratio);
+
+/// Point-to-plane (point-to-point where the target has no normal) system at T.
+LinearSystem6 icpSystem(const Eigen::Matrix3Xf& source, const Target3D& target, const Eigen::Isometry3d& T,
+                        double max_dist_m, const std::string& kernel, double kernel_scale_m);
+
+/// The prior residual minus(guess, T) with information Lambda (Jacobian ~ identity).
+void addPrior(LinearSystem6& sys, const Eigen::Isometry3d& guess, const Eigen::Isometry3d& T, const Matrix6d& Lambda);
+
+struct GnOutcome {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  int iterations = 0;
+  bool converged = false;
+  bool too_few_pairs = false;
+};
+
+template <class BuildSystem>
+GnOutcome runGaussNewton(const Eigen::Isometry3d& guess, const Matcher3DParams& p, int max_iterations, double L,
+                         const AlignOptions& opt, BuildSystem&& build) {
+  GnOutcome out;
+  out.T = guess;
+  for (int it = 0; it < max_iterations; ++it) {
+    out.iterations = it + 1;
+    LinearSystem6 sys = build(out.T);
+    if (sys.pairs < std::size_t(p.min_correspondences)) {
+      out.too_few_pairs = true;
+      return out;
+    }
+    const Matrix6d H_geom = sys.plane_pairs >= 6 ? sys.H_plane : sys.H;
+    addPrior(sys, guess, out.T, opt.prior_information);
+    const Step6 step = solveStep(sys.H, sys.g, H_geom, L, p.degeneracy_eigen_ratio);
+    out.T = plus(out.T, step.delta);
+    if (step.delta.head<3>().norm() < p.convergence_translation_m &&
+        step.delta.tail<3>().norm() < p.convergence_rotation_rad) {
+      out.converged = true;
+      return out;
+    }
+  }
+  return out;
+}
+
+/// T with its offset from `guess` removed along the degenerate directions.
+Eigen::Isometry3d keepGuessAlong(const Eigen::Isometry3d& guess, const Eigen::Isometry3d& T, const Matrix6d& basis,
+                                 int dims, double L);
+
+/// Quality, degeneracy handling, gates and termination for a finished optimisation.
+Registration3DResult finish(const Cloud3& source, const Target3D& target, const Eigen::Isometry3d& guess,
+                            const GnOutcome& gn, const Matcher3DParams& p);
+
+}  // namespace slamnav::odometry3d::detail
