@@ -10,6 +10,7 @@
 #include "slamnav/common/AtomicFile.h"
 #include "slamnav/common/Error.h"
 #include "slamnav/config/Loader.h"
+#include "slamnav/navigation/SimLocalizer.h"
 #include "slamnav/navigation/SlamnavNavigator.h"
 #include "slamnav/sim/ScenarioRunner.h"
 
@@ -34,6 +35,7 @@ sim::RunResult runOne(const std::string& file, const std::string& out_dir, const
   const sim::Scenario s = sim::loadScenario(file);
   sim::RunOptions o;
   o.output_dir = out_dir;
+  o = navigation::withLocalizer(o, l.cfg.localizer, s);
   const sim::RunResult r = sim::runScenario(s, navigation::slamnavFactory(l.cfg), o);
   config::EffectiveConfig eff = s.effective;
   for (const auto& sec : l.effective.sections())
@@ -52,10 +54,7 @@ std::string row(const sim::RunResult& r) {
 }
 
 std::vector<std::string> scenarioFiles(const std::string& dir) {
-  std::vector<std::string> files;
-  for (const auto& e : std::filesystem::directory_iterator(dir))
-    if (e.path().extension() == ".ini") files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());
+  const std::vector<std::string> files = sim::scenarioFiles2D(dir);
   if (files.empty()) throw common::UsageError(dir + ": no scenario .ini files");
   return files;
 }

@@ -16,6 +16,7 @@ NavigatorConfig loadNavigatorConfig(config::Loader& loader) {
   c.progress = loader.load<control::ProgressCheckerParams>("progress");
   c.rotate_recovery = loader.load<control::RotateRecoveryParams>("rotate_recovery");
   c.backup_recovery = loader.load<control::BackUpRecoveryParams>("backup_recovery");
+  c.localizer = loader.load<LocalizerParams>("localizer");
   loader.finish();
   return c;
 }

@@ -1,8 +1,10 @@
 #include "slamnav/navigation/NavigatorCore.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "slamnav/control/CollisionChecker.h"
+#include "slamnav/control/RotateInPlace.h"
 #include "slamnav/navigation/PseudoScan.h"
 #include "slamnav/planning/CostmapWindow.h"
 #include "slamnav/planning/InflationLayer.h"
@@ -76,6 +78,8 @@ NavigatorCore::NavigatorCore(const NavigatorConfig& config, const planning::Occu
 void NavigatorCore::setGoals(std::vector<Goal> goals) {
   goals_ = std::move(goals);
   goal_index_ = 0;
+  goal_latched_ = false;
+  last_pose_.reset();
   path_.clear();
   phase_ = goals_.empty() ? NavPhase::Idle : NavPhase::Planning;
   reason_ = FailureReason::None;
@@ -104,6 +108,16 @@ NavOutput NavigatorCore::step(const NavInput& in) {
   layer_.addScan(pseudoScan(in.obstacles_base, in.T_map_base, in.stamp_s, cfg_.navigator.scan_bins,
                             cfg_.dynamic_layer.clear_max_range_m));
   layer_.decay(in.stamp_s);
+  // A relocalized pose: the path and the progress bookkeeping belong to the old one.
+  const bool jumped = last_pose_ && (in.T_map_base.translation() - last_pose_->translation()).norm() >
+                                        cfg_.navigator.replan_jump_m;
+  last_pose_ = in.T_map_base;
+  if (jumped && phase_ != NavPhase::Planning) {
+    oscillation_.reset();
+    progress_.reset();
+    goal_latched_ = false;
+    phase_ = NavPhase::Planning;
+  }
   switch (phase_) {
     case NavPhase::Planning: return plan(in, planningCostmapNow(in.stamp_s));
     case NavPhase::Following: return follow(in);
@@ -158,7 +172,18 @@ bool NavigatorCore::pathBlocked(const NavInput& in, planning::Costmap& live_out)
 // Arrival, replanning triggers (blocked path, optional clock), DWA, stuck detection.
 NavOutput NavigatorCore::follow(const NavInput& in) {
   const Goal& goal = goals_[goal_index_];
-  if ((in.T_map_base.translation() - goal.xy_map).norm() <= goal.tolerance_m) {
+  const double d = (in.T_map_base.translation() - goal.xy_map).norm();
+  if (d <= goal.tolerance_m) goal_latched_ = true;
+  else if (d > goal.tolerance_m + 0.15) goal_latched_ = false;
+  if (goal_latched_) {
+    if (goal.yaw_rad) {
+      const double e = common::wrapAngle(*goal.yaw_rad - in.T_map_base.yaw);
+      if (std::abs(e) > goal.yaw_tolerance_rad || std::abs(in.velocity.w_radps) > 0.2) {
+        progress_.reset();
+        return running(control::rotateTowards(e, in.velocity, cfg_.rotate_recovery.rotate));
+      }
+    }
+    goal_latched_ = false;
     if (++goal_index_ == goals_.size()) {
       phase_ = NavPhase::Arrived;
       return {phase_, FailureReason::None, "", {}};

@@ -35,7 +35,8 @@ void SlamnavNavigator::start(const sim::NavRequest& request) {
                                               footprintOf(request.robot));
   nav_ = std::make_unique<Navigator>(robot_, std::move(core));
   std::vector<Goal> goals;
-  for (const auto& g : request.goals) goals.push_back({Eigen::Vector2d(g.x, g.y), g.tolerance_m});
+  for (const auto& g : request.goals)
+    goals.push_back({Eigen::Vector2d(g.x, g.y), g.tolerance_m, g.yaw_rad, g.yaw_tolerance_rad});
   nav_->navigateTo(std::move(goals));
 }
 

@@ -3,6 +3,7 @@
 #include <mrpt/core/Clock.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -79,6 +80,7 @@ struct RunMeter {
   double cpu_total_ms = 0;
   // "stamp x y yaw" lines: ground truth, odometry, the pose the navigator was given.
   std::ostringstream truth_txt, odometry_txt, reported_txt;
+  std::vector<NavEvent> events;  ///< the runner's own (kidnapping, localization)
 
   void sample(const Simulator& sim, const SimRobotInterface& robot, double dt_s) {
     const auto& T = sim.robot().T_world_base();
@@ -106,6 +108,39 @@ struct RunMeter {
     }
     touching = c.in_collision;
   }
+  // The localizer's report of this cycle against ground truth.
+  double loc_cpu_total_ms = 0, loc_error_sum_m = 0, loc_confidence_sum = 0;
+  int loc_samples = 0, loc_valid = 0;
+  void localization(const Simulator& sim, const SimRobotInterface& robot, double cpu_ms, double dt_s) {
+    auto& L = result.localization;
+    const LocalizationReport& r = robot.localization();
+    L.used = true;
+    ++loc_samples;
+    loc_cpu_total_ms += cpu_ms;
+    L.cpu_ms_max = std::max(L.cpu_ms_max, cpu_ms);
+    L.lost_events += r.lost_event;
+    L.relocalizations += r.relocalized;
+    L.relocalization_failures += !r.relocalization_failure.empty();
+    loc_confidence_sum += r.confidence;
+    L.confidence_min = std::min(L.confidence_min, r.confidence);
+    if (!r.valid) {
+      L.time_lost_s += dt_s;
+      return;
+    }
+    const auto& T = sim.robot().T_world_base();
+    const double e = (r.T_map_base.translation() - T.translation()).norm();
+    ++loc_valid;
+    loc_error_sum_m += e;
+    L.error_max_m = std::max(L.error_max_m, e);
+    L.yaw_error_max_deg = std::max(L.yaw_error_max_deg, std::abs(common::wrapAngle(r.T_map_base.yaw - T.yaw)) * 180 / M_PI);
+  }
+  void finishLocalization() {
+    auto& L = result.localization;
+    if (!L.used) return;
+    L.cpu_ms_mean = loc_cpu_total_ms / std::max(1, loc_samples);
+    L.confidence_mean = loc_confidence_sum / std::max(1, loc_samples);
+    L.error_mean_m = loc_error_sum_m / std::max(1, loc_valid);
+  }
   void cycle(double cpu_ms) {
     ++result.cycles;
     cpu_total_ms += cpu_ms;
@@ -117,12 +152,17 @@ struct RunMeter {
 void judge(RunResult& r, const NavStatus& status, const Scenario& s, const Simulator& sim) {
   const auto goal = s.goals().back();
   r.final_goal_error_m = (sim.robot().T_world_base().translation() - Eigen::Vector2d(goal.x, goal.y)).norm();
+  if (goal.yaw_rad)
+    r.final_yaw_error_deg = std::abs(common::wrapAngle(sim.robot().T_world_base().yaw - *goal.yaw_rad)) * 180 / M_PI;
   if (status.state == NavState::Arrived) {
     // The navigator judges arrival on the pose it is given; allow for its error.
     const double slack = s.scenario.goal_tolerance_m + 0.25;
-    r.outcome = r.final_goal_error_m <= slack ? "arrived" : "failed";
-    char why[96];
-    std::snprintf(why, sizeof why, "reported arrival %.2f m from the goal", r.final_goal_error_m);
+    const double yaw_slack_deg = s.scenario.goal_yaw_tolerance_deg + 5;
+    const bool heading_ok = !goal.yaw_rad || r.final_yaw_error_deg <= yaw_slack_deg;
+    r.outcome = r.final_goal_error_m <= slack && heading_ok ? "arrived" : "failed";
+    char why[128];
+    std::snprintf(why, sizeof why, "reported arrival %.2f m / %.1f deg from the goal", r.final_goal_error_m,
+                  r.final_yaw_error_deg);
     if (r.outcome == "failed") r.reason = why;
   } else if (status.state == NavState::Failed) {
     r.outcome = "failed";
@@ -152,6 +192,22 @@ void writeMetrics(const std::string& path, const RunResult& r) {
   j["cpu_ms_mean"] = r.cpu_ms_mean;
   j["cpu_ms_max"] = r.cpu_ms_max;
   j["cycles"] = r.cycles;
+  j["final_yaw_error_deg"] = r.final_yaw_error_deg;
+  if (r.localization.used) {
+    const auto& L = r.localization;
+    auto& l = j["localization"] = common::Json::object();
+    l["error_mean_m"] = L.error_mean_m;
+    l["error_max_m"] = L.error_max_m;
+    l["yaw_error_max_deg"] = L.yaw_error_max_deg;
+    l["confidence_mean"] = L.confidence_mean;
+    l["confidence_min"] = L.confidence_min;
+    l["lost_events"] = L.lost_events;
+    l["relocalizations"] = L.relocalizations;
+    l["relocalization_failures"] = L.relocalization_failures;
+    l["time_lost_s"] = L.time_lost_s;
+    l["cpu_ms_mean"] = L.cpu_ms_mean;
+    l["cpu_ms_max"] = L.cpu_ms_max;
+  }
   auto& events = j["events"] = common::Json::array();
   for (const auto& e : r.events) events.push(std::to_string(e.t_s) + " s: " + e.what);
   common::writeFileAtomically(path, j.dump() + "\n");
@@ -178,10 +234,26 @@ NavStatus drive(const Scenario& s, Simulator& sim, SimRobotInterface& robot, Nav
   NavStatus status;
   const double dt = s.scenario.dt_s;
   const double obstacle_snapshot_s = std::max(dt, s.scenario.time_limit_s / 8);
+  bool kidnap_pending = s.kidnap.enabled();
   while (sim.time() < s.scenario.time_limit_s) {
     clock.set(sim.stamp());
+    if (kidnap_pending && sim.time() >= s.kidnap.at_s) {
+      kidnap_pending = false;
+      sim.teleport(s.kidnap.T_world_to());
+      m.events.push_back({sim.time(), "kidnapped"});
+    }
     sim.scan();
     if (rawlog) rawlog->record(sim);
+    if (robot.source() == PoseSource::Localization) {
+      const double l0 = threadCpuMs();
+      robot.updateLocalization();
+      m.localization(sim, robot, threadCpuMs() - l0, dt);
+      const auto& r = robot.localization();
+      if (r.lost_event) m.events.push_back({sim.time(), "localization lost"});
+      if (r.relocalized) m.events.push_back({sim.time(), "relocalized"});
+      if (!r.relocalization_failure.empty())
+        m.events.push_back({sim.time(), "relocalization failed: " + r.relocalization_failure});
+    }
     const double t0 = threadCpuMs();
     status = nav.step();
     m.cycle(threadCpuMs() - t0);
@@ -225,7 +297,11 @@ RunResult runScenario(const Scenario& s, const NavigatorFactory& factory, const 
   // 4. Judge and write.
   m.result.time_s = sim.time();
   m.result.cpu_ms_mean = m.result.cycles ? m.cpu_total_ms / m.result.cycles : 0;
+  m.finishLocalization();
   m.result.events = robot.events();
+  m.result.events.insert(m.result.events.end(), m.events.begin(), m.events.end());
+  std::stable_sort(m.result.events.begin(), m.result.events.end(),
+                   [](const NavEvent& a, const NavEvent& b) { return a.t_s < b.t_s; });
   judge(m.result, status, s, sim);
   if (rawlog) rawlog->commit();
   if (!o.output_dir.empty()) writeOutputs(o, s, world, m);

@@ -23,16 +23,25 @@ SimRobotInterface::SimRobotInterface(Simulator& sim, PoseSource source, const Lo
   localizer_ = [this](const Simulator& s) {
     std::normal_distribution<double> n01(0.0, 1.0);
     const auto& T = s.robot().T_world_base();
-    return common::Pose2(T.x + noise_.xy_std_m * n01(rng_), T.y + noise_.xy_std_m * n01(rng_),
-                         T.yaw + noise_.yaw_std_deg * M_PI / 180.0 * n01(rng_));
+    LocalizationReport r;
+    r.T_map_base = common::Pose2(T.x + noise_.xy_std_m * n01(rng_), T.y + noise_.xy_std_m * n01(rng_),
+                                 T.yaw + noise_.yaw_std_deg * M_PI / 180.0 * n01(rng_));
+    r.state = "stand-in";
+    return r;
   };
+}
+
+void SimRobotInterface::updateLocalization() {
+  if (source_ != PoseSource::Localization || report_time_s_ == sim_.time()) return;
+  report_ = localizer_(sim_);
+  report_time_s_ = sim_.time();
 }
 
 common::Pose2 SimRobotInterface::reportedPose() {
   switch (source_) {
     case PoseSource::GroundTruth: return sim_.robot().T_world_base();
     case PoseSource::Odometry: return sim_.robot().T_odom_base();
-    case PoseSource::Localization: return localizer_(sim_);
+    case PoseSource::Localization: return report_.T_map_base;
   }
   return sim_.robot().T_world_base();
 }
@@ -40,6 +49,8 @@ common::Pose2 SimRobotInterface::reportedPose() {
 bool SimRobotInterface::getCurrentPoseAndSpeeds(mrpt::math::TPose2D& curPose, mrpt::math::TTwist2D& curVelGlobal,
                                                 mrpt::system::TTimeStamp& timestamp, mrpt::math::TPose2D& curOdometry,
                                                 std::string& frame_id) {
+  updateLocalization();
+  if (source_ == PoseSource::Localization && !report_.valid) return false;  // lost: no pose to give
   last_reported_ = reportedPose();
   truth_at_report_ = sim_.robot().T_world_base();
   curPose = {last_reported_.x, last_reported_.y, last_reported_.yaw};

@@ -14,6 +14,7 @@
 #include "slamnav/common/Error.h"
 #include "slamnav/common/MarkedSection.h"
 #include "slamnav/config/Loader.h"
+#include "slamnav/navigation/SimLocalizer.h"
 #include "slamnav/navigation/SlamnavNavigator.h"
 #include "slamnav/sim/MrptReactiveNavigator.h"
 #include "slamnav/sim/ScenarioRunner.h"
@@ -69,9 +70,8 @@ Args parseArgs(int argc, char** argv) {
 
 std::vector<std::string> scenarioFiles(const std::string& only) {
   std::vector<std::string> files;
-  for (const auto& e : std::filesystem::directory_iterator(std::string(SLAMNAV_SOURCE_DIR) + "/scenarios"))
-    if (e.path().extension() == ".ini" && (only.empty() || e.path().stem() == only)) files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());
+  for (const auto& f : sim::scenarioFiles2D(std::string(SLAMNAV_SOURCE_DIR) + "/scenarios"))
+    if (only.empty() || std::filesystem::path(f).stem() == only) files.push_back(f);
   return files;
 }
 
@@ -93,8 +93,29 @@ std::string row(const sim::RunResult& r, const sim::Scenario& s) {
   return o.str();
 }
 
-std::string table(const std::vector<std::string>& rows, const std::vector<Contender>& contenders,
-                  const std::vector<Tally>& tallies, int trials) {
+// pose_source = localization: our localizer's report against ground truth (same localizer for every navigator).
+std::string localizationRow(const sim::RunResult& r, const sim::Scenario& s) {
+  const auto& L = r.localization;
+  std::ostringstream o;
+  o << "| " << s.name << " | " << r.navigator << " | " << (r.expected ? "yes" : "**no**") << " | "
+    << s.localization.initial_pose << (s.kidnap.enabled() ? ", kidnapped at " + fmt("%.0f s", s.kidnap.at_s) : "")
+    << " | " << fmt("%.3f", L.error_mean_m) << " / " << fmt("%.2f", L.error_max_m) << " | "
+    << fmt("%.1f", L.yaw_error_max_deg) << " | " << fmt("%.2f", L.confidence_mean) << " / "
+    << fmt("%.2f", L.confidence_min) << " | " << L.lost_events << " | " << L.relocalizations << " | "
+    << L.relocalization_failures << " | " << fmt("%.1f", L.time_lost_s) << " | " << fmt("%.1f", L.cpu_ms_mean)
+    << " / " << fmt("%.0f", L.cpu_ms_max) << " |\n";
+  return o.str();
+}
+
+// Time to goal of each navigator over the runs where it and MRPT + planner both arrived.
+struct TimeRatio {
+  double sum = 0;
+  int n = 0;
+};
+
+std::string table(const std::vector<std::string>& rows, const std::vector<std::string>& loc_rows,
+                  const std::vector<Contender>& contenders, const std::vector<Tally>& tallies,
+                  const std::vector<TimeRatio>& time_ratios, int trials) {
   std::ostringstream o;
   o << "## Navigation: scenario suite in the 2D simulator\n\n"
     << "Reproduce: `cd build && bin/bench_navigation` (all `scenarios/*.ini`, 3 trials, ~2 min; per run `run.rawlog`, "
@@ -112,16 +133,28 @@ std::string table(const std::vector<std::string>& rows, const std::vector<Conten
     << "Summary over " << trials << " trials per scenario (trial k adds k to every noise seed); the table "
        "below shows trial 0.\n\n"
     << "| navigator | runs as expected | arrived | collisions (episodes) | mean path / optimal (arrived) "
-       "| mean cpu ms/cycle |\n|---|---|---|---|---|---|\n";
+       "| time to goal / MRPT + planner's (both arrived) | mean cpu ms/cycle |\n|---|---|---|---|---|---|---|\n";
   for (size_t i = 0; i < contenders.size(); ++i) {
     const Tally& t = tallies[i];
+    const TimeRatio& tr = time_ratios[i];
     o << "| " << contenders[i].key << " | " << t.expected << " / " << t.runs << " | " << t.arrived << " | "
       << t.collisions << " | " << (t.arrived ? fmt("%.2f", t.ratio_sum / t.arrived) : "–") << " | "
+      << (tr.n ? fmt("%.2f", tr.sum / tr.n) + " (" + std::to_string(tr.n) + " runs)" : "–") << " | "
       << fmt("%.2f", t.runs ? t.cpu_sum / t.runs : 0.0) << " |\n";
   }
   o << "\n| scenario | expect | navigator | as expected | outcome | collisions | time to goal s | path / optimal m "
        "| ratio | min clearance m | cpu ms |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) o << r;
+  o << "\n### Localization on the prior map (scenarios with `pose_source = localization`, trial 0)\n\n"
+    << "Our localizer (`libs/navigation/Localizer`: odometry prediction + point-to-line ICP against the map, "
+       "confidence, lost detection, tiled branch-and-bound global relocalization) gives every navigator its pose "
+       "from the simulated scan and drifting odometry; while lost the navigator gets no pose and the robot stops. "
+       "Error: reported position vs ground truth over the cycles with a pose (a kidnapping counts until it is "
+       "detected). CPU: localizer per cycle, mean / max ms (relocalizations are the maxima).\n\n"
+    << "| scenario | navigator | as expected | start / events | position error mean / max m | yaw error max deg "
+       "| confidence mean / min | lost | relocalized | failed relocalizations | time lost s | cpu ms |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : loc_rows) o << r;
   return o.str();
 }
 
@@ -135,30 +168,41 @@ int main(int argc, char** argv) {
     planned.use_planner = true;
     // The slamnav navigator (libs/navigation) with the shipped ini/navigate.ini.
     config::Loader nav_ini(config::IniFile::load(std::string(SLAMNAV_SOURCE_DIR) + "/ini/navigate.ini"));
+    const navigation::NavigatorConfig nav_cfg = navigation::loadNavigatorConfig(nav_ini);
     const std::vector<Contender> contenders = {
         {"mrpt_reactive", sim::mrptReactiveFactory(alone)},
         {"mrpt_reactive_planner", sim::mrptReactiveFactory(planned)},
-        {"slamnav", navigation::slamnavFactory(navigation::loadNavigatorConfig(nav_ini))}};
+        {"slamnav", navigation::slamnavFactory(nav_cfg)}};
     common::ensureDirectory(args.out + "/ptg_cache");
-    std::vector<std::string> rows;
+    const navigation::LocalizerParams& localizer = nav_cfg.localizer;
+    std::vector<std::string> rows, loc_rows;
     std::vector<Tally> tallies(contenders.size());
+    std::vector<TimeRatio> time_ratios(contenders.size());
     for (const auto& file : scenarioFiles(args.only)) {
       const auto scenario = sim::loadScenario(file);
-      for (int k = 0; k < args.trials; ++k)
+      for (int k = 0; k < args.trials; ++k) {
+        std::vector<sim::RunResult> results;
+        const sim::Scenario trial = withTrial(scenario, k);
         for (size_t i = 0; i < contenders.size(); ++i) {
           sim::RunOptions o;  // outputs of trial 0 only
           if (k == 0) o.output_dir = args.out + "/" + scenario.name + "/" + contenders[i].key;
-          const auto r = sim::runScenario(withTrial(scenario, k), contenders[i].factory, o);
+          const auto r = sim::runScenario(trial, contenders[i].factory, navigation::withLocalizer(o, localizer, trial));
           tallies[i].add(r);
           const std::string line = row(r, scenario);
           if (k == 0) rows.push_back(line);
+          if (k == 0 && r.localization.used) loc_rows.push_back(localizationRow(r, scenario));
           std::printf("trial %d %s", k, line.c_str());
           std::fflush(stdout);
+          results.push_back(r);
         }
+        const sim::RunResult& ref = results[1];  // MRPT reactive + PlannerSimple2D
+        for (size_t i = 0; i < results.size(); ++i)
+          if (ref.arrived() && results[i].arrived()) time_ratios[i].sum += results[i].time_s / ref.time_s, ++time_ratios[i].n;
+      }
     }
     if (args.docs && args.only.empty())
       common::replaceMarkedSection(std::string(SLAMNAV_SOURCE_DIR) + "/docs/benchmarks.md", "navigation",
-                                   table(rows, contenders, tallies, args.trials));
+                                   table(rows, loc_rows, contenders, tallies, time_ratios, args.trials));
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_navigation: %s\n", e.what());

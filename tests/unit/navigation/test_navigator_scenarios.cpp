@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "slamnav/config/Loader.h"
+#include "slamnav/navigation/SimLocalizer.h"
 #include "slamnav/navigation/SlamnavNavigator.h"
 #include "slamnav/sim/ScenarioRunner.h"
 
@@ -15,7 +16,7 @@ sim::RunResult run(const std::string& name) {
   const auto s = sim::loadScenario(std::string(SLAMNAV_SOURCE_DIR) + "/scenarios/" + name + ".ini");
   sim::RunOptions o;
   o.write_rawlog = o.write_image = false;
-  return sim::runScenario(s, navigation::slamnavFactory(cfg), o);
+  return sim::runScenario(s, navigation::slamnavFactory(cfg), navigation::withLocalizer(o, cfg.localizer, s));
 }
 }  // namespace
 
@@ -53,4 +54,26 @@ TEST(NavigatorScenarios, UnreachableGoalFailsWithNoPath) {
   EXPECT_EQ(r.reason.rfind("no path", 0), 0u) << r.reason;
   EXPECT_TRUE(r.expected);
   EXPECT_LT(r.time_s, 1.0);  // gives up at once, not at the time limit
+}
+
+// pose_source = localization on the slamnav-made Intel map: our localizer, not
+// ground truth, gives the pose; the robot is kidnapped 12 s in, the localizer
+// notices within a second, relocalizes globally and the navigator replans.
+TEST(NavigatorScenarios, KidnappedRobotRelocalizesAndArrives) {
+  const auto r = run("intel_kidnapped");
+  EXPECT_EQ(r.outcome, "arrived") << r.reason;
+  EXPECT_EQ(r.collisions, 0);
+  ASSERT_TRUE(r.localization.used);
+  EXPECT_EQ(r.localization.lost_events, 1);
+  EXPECT_EQ(r.localization.relocalizations, 1);
+  double kidnapped_s = -1, lost_s = -1;
+  for (const auto& e : r.events) {
+    if (e.what == "kidnapped") kidnapped_s = e.t_s;
+    if (e.what == "localization lost") lost_s = e.t_s;
+  }
+  ASSERT_GT(kidnapped_s, 0);
+  EXPECT_GT(lost_s, kidnapped_s);
+  EXPECT_LT(lost_s - kidnapped_s, 1.0);
+  EXPECT_LT(r.localization.error_mean_m, 0.2);  // the kidnapped second included
+  EXPECT_LE(r.final_goal_error_m, 0.3 + 0.05);
 }

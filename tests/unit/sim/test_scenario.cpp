@@ -33,10 +33,9 @@ const std::string kMap = std::string(SLAMNAV_SOURCE_DIR) + "/maps/worlds/open_sp
 
 TEST(Scenario, EveryShippedScenarioLoadsStrictlyAndItsMapLoads) {
   int n = 0;
-  for (const auto& e : std::filesystem::directory_iterator(std::string(SLAMNAV_SOURCE_DIR) + "/scenarios")) {
-    if (e.path().extension() != ".ini") continue;
-    SCOPED_TRACE(e.path().string());
-    const auto s = sim::loadScenario(e.path().string(), SLAMNAV_MRPT_DATASETS);
+  for (const auto& file : sim::scenarioFiles2D(std::string(SLAMNAV_SOURCE_DIR) + "/scenarios")) {
+    SCOPED_TRACE(file);
+    const auto s = sim::loadScenario(file, SLAMNAV_MRPT_DATASETS);
     EXPECT_FALSE(s.goals().empty());
     EXPECT_TRUE(std::filesystem::is_regular_file(s.map_path));
     ++n;
@@ -106,10 +105,9 @@ TEST(Scenario, RosMapYamlIsReadStrictly) {
 // Every shipped scenario is what it claims: the start is collision-free, and a
 // path for the robot exists exactly when the scenario expects arrival.
 TEST(Scenario, ShippedScenariosStartFreeAndAreSolvableExactlyWhenExpected) {
-  for (const auto& e : std::filesystem::directory_iterator(std::string(SLAMNAV_SOURCE_DIR) + "/scenarios")) {
-    if (e.path().extension() != ".ini") continue;
-    SCOPED_TRACE(e.path().string());
-    const auto s = sim::loadScenario(e.path().string(), SLAMNAV_MRPT_DATASETS);
+  for (const auto& file : sim::scenarioFiles2D(std::string(SLAMNAV_SOURCE_DIR) + "/scenarios")) {
+    SCOPED_TRACE(file);
+    const auto s = sim::loadScenario(file, SLAMNAV_MRPT_DATASETS);
     const auto world = sim::WorldMap::load(s.map_path);
     const sim::Simulator sim(world, s.robot, s.odometry, s.lidar, s.movingObstacles(), s.T_world_start());
     EXPECT_FALSE(sim.clearance().in_collision);

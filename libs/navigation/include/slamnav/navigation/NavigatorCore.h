@@ -1,6 +1,9 @@
 // The navigator's state machine, free of middleware: values in (pose, speed,
 // obstacle points, time), a velocity command and the phase out.
 //   idle -> planning -> following <-> recovering -> arrived | failed(reason)
+// A goal with a heading is finished by rotating in place once within its xy
+// tolerance (latched until the robot drifts 0.15 m beyond it); a pose jump
+// (relocalization) beyond replan_jump_m replans from the new pose.
 // Planning runs A* on the static + dynamic costmap (the static one alone when
 // live obstacles close every way), following runs DWA on a rolling window and
 // checks the path against the live costmap (replanning when it is blocked),
@@ -9,6 +12,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +37,8 @@ std::string toString(FailureReason r);
 struct Goal {
   Eigen::Vector2d xy_map;
   double tolerance_m = 0.3;
+  std::optional<double> yaw_rad;  ///< final heading (none: any); reached by rotating in place
+  double yaw_tolerance_rad = 0.17;
 };
 
 struct NavInput {
@@ -99,6 +105,8 @@ class NavigatorCore {
   std::vector<Eigen::Vector2d> path_;
   double request_start_s_ = -1, last_blocked_check_s_ = -1e9, last_plan_s_ = -1e9;
   int no_legal_cycles_ = 0, recoveries_in_row_ = 0;
+  bool goal_latched_ = false;  ///< within the goal's xy tolerance: turning to its heading
+  std::optional<common::Pose2> last_pose_;  ///< of the previous cycle (pose jumps trigger a replan)
   bool narrowed_ = false;  ///< static_ was rebuilt for the inscribed radius
   bool backing_up_ = false;  ///< which recovery is running
   common::Pose2 T_map_recovered_;

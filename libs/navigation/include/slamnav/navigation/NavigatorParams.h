@@ -9,6 +9,7 @@
 #include "slamnav/control/OscillationDetector.h"
 #include "slamnav/control/ProgressChecker.h"
 #include "slamnav/control/RotateRecovery.h"
+#include "slamnav/navigation/LocalizerParams.h"
 #include "slamnav/planning/AStarPlanner.h"
 #include "slamnav/planning/DynamicLayer.h"
 #include "slamnav/planning/InflationLayer.h"
@@ -41,6 +42,7 @@ struct NavigatorParams {
   double recovery_reset_m = 1.0;        ///< travel after a recovery that resets the count
   double time_limit_s = 0.0;            ///< whole-request budget (0 = none)
   int scan_bins = 360;                  ///< bearing bins of the pseudo-scan built from obstacle points
+  double replan_jump_m = 0.5;           ///< a pose jump this large between cycles (relocalization) replans
   bool use_robot_limits = true;         ///< take DWA/recovery limits from the robot model
 
   template <class V>
@@ -66,6 +68,8 @@ struct NavigatorParams {
     v.field("time_limit_s", time_limit_s, "budget of one request, 0 = none", config::nonNegative());
     v.field("scan_bins", scan_bins, "bearing bins of the pseudo-scan fed to the dynamic layer",
             config::between(8, 100000));
+    v.field("replan_jump_m", replan_jump_m, "pose jump between cycles that replans (relocalization)",
+            config::positive());
     v.field("use_robot_limits", use_robot_limits, "take velocity/acceleration limits from the robot model");
   }
   void validate() const {}
@@ -84,10 +88,11 @@ struct NavigatorConfig {
   control::ProgressCheckerParams progress;
   control::RotateRecoveryParams rotate_recovery;
   control::BackUpRecoveryParams backup_recovery;
+  LocalizerParams localizer;  ///< pose_source = localization in the simulator
 };
 
 /// Loads [navigator] [inflation] [dynamic_layer] [astar] [smoother] [dwa]
-/// [critics] [oscillation] [progress] [rotate_recovery] [backup_recovery]
+/// [critics] [oscillation] [progress] [rotate_recovery] [backup_recovery] [localizer]
 /// strictly (missing sections keep defaults) and calls loader.finish().
 NavigatorConfig loadNavigatorConfig(config::Loader& loader);
 

@@ -57,6 +57,8 @@ class DiffDriveRobot {
   void step(double dt_s);
   /// The robot hit something solid: it stands still (the command stays).
   void halt() { v_ = w_ = 0; }
+  /// Move the robot without the odometry noticing ("kidnapping"); it stands still after.
+  void teleport(const common::Pose2& T_world_base) { T_world_base_ = T_world_base, v_ = w_ = cmd_v_ = cmd_w_ = 0; }
 
   const common::Pose2& T_world_base() const { return T_world_base_; }
   /// Dead-reckoning pose in the odometry frame (equal to world at start, then drifts).

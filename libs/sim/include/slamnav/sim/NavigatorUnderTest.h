@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,8 @@ namespace slamnav::sim {
 struct NavGoal {
   double x = 0, y = 0;
   double tolerance_m = 0.3;
+  std::optional<double> yaw_rad;    ///< heading to end with (none: any)
+  double yaw_tolerance_rad = 0.17;
 };
 
 /// What a navigator is told at the start of a run: the goals, the prior map

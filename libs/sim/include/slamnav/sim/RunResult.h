@@ -23,6 +23,17 @@ struct RunResult {
   double final_goal_error_m = 0;  ///< ground truth to the last goal
   double max_pose_error_m = 0;    ///< reported pose vs ground truth
   double cpu_ms_mean = 0, cpu_ms_max = 0;  ///< navigator CPU per control cycle
+  double final_yaw_error_deg = 0;          ///< ground-truth heading to the last goal's (0 without one)
+  /// pose_source = localization: the localizer's report against ground truth.
+  struct Localization {
+    bool used = false;
+    double error_mean_m = 0, error_max_m = 0;  ///< position error of the valid reports
+    double yaw_error_max_deg = 0;
+    double confidence_mean = 0, confidence_min = 1;
+    int lost_events = 0, relocalizations = 0, relocalization_failures = 0;
+    double time_lost_s = 0;
+    double cpu_ms_mean = 0, cpu_ms_max = 0;   ///< localizer CPU per cycle
+  } localization;
   int cycles = 0;
   std::vector<NavEvent> events;
 

@@ -23,6 +23,8 @@ struct ScenarioParams {
   std::vector<double> start = {0, 0, 0};  ///< x_m y_m yaw_deg
   std::vector<double> goals;        ///< x0 y0 x1 y1 ... (m), visited in order
   double goal_tolerance_m = 0.3;
+  std::vector<double> goal_yaws_deg;  ///< empty, or one heading per goal
+  double goal_yaw_tolerance_deg = 10;
   double time_limit_s = 120;
   double dt_s = 0.1;
   std::string pose_source = "ground_truth";
@@ -37,6 +39,9 @@ struct ScenarioParams {
     v.field("start", start, "start pose: x_m y_m yaw_deg");
     v.field("goals", goals, "goal positions x0 y0 x1 y1 ... (m), in order");
     v.field("goal_tolerance_m", goal_tolerance_m, "a goal is reached within this distance", config::positive());
+    v.field("goal_yaws_deg", goal_yaws_deg, "heading at each goal (deg), empty = any");
+    v.field("goal_yaw_tolerance_deg", goal_yaw_tolerance_deg, "a goal heading is reached within this",
+            config::between(0.1, 180));
     v.field("time_limit_s", time_limit_s, "simulated time budget", config::positive());
     v.field("dt_s", dt_s, "control and simulation period", config::between(0.001, 1.0));
     v.field("pose_source", pose_source, "pose given to the navigator",
@@ -48,6 +53,21 @@ struct ScenarioParams {
   void validate() const;
 };
 
+/// The [kidnap] section: the robot is carried elsewhere mid-run (the odometry does not see it).
+struct KidnapParams {
+  double at_s = 0;              ///< 0 = no kidnapping
+  std::vector<double> to;       ///< x_m y_m yaw_deg
+
+  template <class V>
+  void visit(V& v) {
+    v.field("at_s", at_s, "simulated time of the kidnapping, 0 = none", config::nonNegative());
+    v.field("to", to, "where the robot is carried: x_m y_m yaw_deg");
+  }
+  void validate() const;
+  bool enabled() const { return at_s > 0; }
+  common::Pose2 T_world_to() const;
+};
+
 struct Scenario {
   std::string file;
   std::string name;      ///< file name without .ini
@@ -57,6 +77,7 @@ struct Scenario {
   LidarParams lidar;
   OdometryNoiseParams odometry;
   LocalizationNoiseParams localization;
+  KidnapParams kidnap;
   std::vector<std::pair<std::string, MovingObstacleParams>> obstacles;
   config::EffectiveConfig effective;
 
@@ -64,6 +85,9 @@ struct Scenario {
   std::vector<NavGoal> goals() const;
   std::vector<MovingObstacle> movingObstacles() const;
 };
+
+/// The 2D scenarios of a folder (*.ini except the 3D simulator's 3d-*.ini), sorted.
+std::vector<std::string> scenarioFiles2D(const std::string& dir);
 
 /// Read a scenario file strictly; throws common::ConfigError naming file, [section] and key.
 Scenario loadScenario(const std::string& path, const std::string& mrpt_datasets_dir = "/usr/share/mrpt/datasets");

@@ -22,12 +22,17 @@ struct LocalizationNoiseParams {
   double xy_std_m = 0.05;
   double yaw_std_deg = 1.0;
   std::uint32_t seed = 3;
+  /// Whether a plugged-in localizer is told the start pose ("known") or must
+  /// find it by global relocalization ("unknown").
+  std::string initial_pose = "known";
 
   template <class V>
   void visit(V& v) {
     v.field("xy_std_m", xy_std_m, "std of the reported position error", config::nonNegative());
     v.field("yaw_std_deg", yaw_std_deg, "std of the reported heading error", config::nonNegative());
     v.field("seed", seed, "random seed of the localization error");
+    v.field("initial_pose", initial_pose, "start pose given to a real localizer or found by relocalization",
+            config::Choices{{"known", "unknown"}});
   }
   void validate() const {}
 };
@@ -35,10 +40,21 @@ struct LocalizationNoiseParams {
 enum class PoseSource { GroundTruth, Odometry, Localization };
 PoseSource poseSourceFromName(const std::string& name);
 
-/// A localizer the navigator's pose comes from: T_map_base at the current time.
-/// A real localizer must read only what a robot has: sim.scan() and
-/// sim.robot().T_odom_base() (ground truth is there for the stand-in only).
-using Localizer = std::function<common::Pose2(const Simulator&)>;
+/// What a localizer reports once per control cycle.
+struct LocalizationReport {
+  common::Pose2 T_map_base;
+  double confidence = 1.0;  ///< in [0, 1]
+  bool valid = true;        ///< false: pose unknown (lost); the navigator gets no pose and stops
+  std::string state = "tracking";
+  bool lost_event = false;             ///< declared lost in this cycle
+  bool relocalized = false;            ///< global relocalization succeeded in this cycle
+  std::string relocalization_failure;  ///< a relocalization attempt failed in this cycle: why
+};
+
+/// A localizer the navigator's pose comes from, called once per control cycle
+/// after the scan. A real localizer must read only what a robot has:
+/// sim.scan() and sim.robot().T_odom_base() (ground truth is there for the stand-in only).
+using Localizer = std::function<LocalizationReport(Simulator&)>;
 
 /// One event the navigator reported through the interface.
 struct NavEvent {
@@ -53,6 +69,11 @@ class SimRobotInterface : public mrpt::nav::CRobot2NavInterface {
   /// Replace the built-in noisy-ground-truth localizer (pose_source = localization).
   void setLocalizer(Localizer localizer) { localizer_ = std::move(localizer); }
   const std::vector<NavEvent>& events() const { return events_; }
+  /// Run the localizer on the current scan (pose_source = localization; once per
+  /// simulated instant: getCurrentPoseAndSpeeds calls it when the runner has not).
+  void updateLocalization();
+  const LocalizationReport& localization() const { return report_; }
+  PoseSource source() const { return source_; }
   /// The pose the navigator was last given (to compare against ground truth).
   const common::Pose2& lastReportedPose() const { return last_reported_; }
   /// Ground truth at the instant of that report.
@@ -87,6 +108,8 @@ class SimRobotInterface : public mrpt::nav::CRobot2NavInterface {
   LocalizationNoiseParams noise_;
   std::mt19937 rng_;
   Localizer localizer_;
+  LocalizationReport report_;
+  double report_time_s_ = -1;
   std::vector<NavEvent> events_;
   common::Pose2 last_reported_, truth_at_report_;
   double nav_time_start_s_ = 0;

@@ -56,6 +56,11 @@ class Simulator {
   /// the footprint deeper into them is undone and the robot halts (a bump);
   /// pedestrians can overlap the robot (counted as collisions, not blocked).
   void step(double dt_s);
+  /// Kidnap the robot: move it to T_world_base, the odometry does not see it.
+  void teleport(const common::Pose2& T_world_base) {
+    robot_.teleport(T_world_base);
+    scan_time_s_ = -1;
+  }
   /// Number of steps blocked by the static map so far.
   int bumps() const { return bumps_; }
 
