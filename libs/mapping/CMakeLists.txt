@@ -5,7 +5,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 slamnav_add_library(mapping
   SOURCES src/GridMapBuilder.cpp src/GridMapStats.cpp src/PointMapBuilder.cpp src/GridMapFile.cpp
           src/RosMapYaml.cpp src/RosMapFile.cpp src/SimpleMapFile.cpp src/SceneFile.cpp
-          src/PointCloudFile.cpp src/PriorMap.cpp src/MapOutputs.cpp src/ScanAgreement.cpp
+          src/PointCloudFile.cpp src/PriorMap.cpp src/MapOutputs.cpp src/ScanAgreement.cpp src/PcdFile.cpp
   PUBLIC_DEPS slamnav::common slamnav::config Eigen3::Eigen
   PRIVATE_DEPS mrpt::maps mrpt::obs mrpt::opengl mrpt::poses mrpt::io mrpt::serialization ${OpenCV_LIBS})
 target_include_directories(slamnav_mapping PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -24,6 +24,7 @@ using LoadFn = std::function<void(config::Loader&)>;
 const std::map<std::string, LoadFn>& loaders() {
   static const std::map<std::string, LoadFn> m = {
       {"slam-2d.ini", [](config::Loader& l) { slam::loadMapConfig(l); }},
+      {"lio-3d.ini", [](config::Loader& l) { slam::loadMapConfig(l); }},
       {"ingest.ini",
        [](config::Loader& l) {
          io::loadIngestParams(l);

@@ -6,6 +6,7 @@
 #include <mrpt/obs/CObservationPointCloud.h>
 #include <mrpt/obs/CObservationVelodyneScan.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -67,6 +68,35 @@ Eigen::Matrix3Xf cloudPointsInSensorFrame(const Measurement& m) {
     return p->pointcloud ? fromPointsMap(*p->pointcloud) : Eigen::Matrix3Xf();
   if (auto* d = dynamic_cast<CObservation3DRangeScan*>(o)) return fromDepth(*d);
   return {};
+}
+
+TimedCloud timedCloudInSensorFrame(const Measurement& m) {
+  TimedCloud c;
+  auto* v = dynamic_cast<CObservationVelodyneScan*>(m.obs.get());
+  if (!v) {
+    c.xyz = cloudPointsInSensorFrame(m);
+    return c;
+  }
+  if (!v->scan_packets.empty() && (v->point_cloud.size() == 0 || v->point_cloud.timestamp.size() != v->point_cloud.size())) {
+    CObservationVelodyneScan::TGeneratePointCloudParameters gp;
+    gp.generatePerPointTimestamp = true;
+    v->generatePointCloud(gp);
+  }
+  const auto& pc = v->point_cloud;
+  const bool has_time = pc.timestamp.size() == pc.size();
+  const bool has_ring = pc.laser_id.size() == pc.size();
+  const bool has_int = pc.intensity.size() == pc.size();
+  c.xyz.resize(3, static_cast<Eigen::Index>(pc.size()));
+  Eigen::Index n = 0;
+  for (std::size_t i = 0; i < pc.size(); ++i) {
+    if (!std::isfinite(pc.x[i]) || !std::isfinite(pc.y[i]) || !std::isfinite(pc.z[i])) continue;
+    c.xyz.col(n++) = Eigen::Vector3f(pc.x[i], pc.y[i], pc.z[i]);
+    if (has_time) c.time_s.push_back(static_cast<float>(mrpt::Clock::toDouble(pc.timestamp[i]) - m.stamp_s));
+    if (has_ring) c.ring.push_back(static_cast<std::uint8_t>(std::max<int>(0, pc.laser_id[i])));
+    if (has_int) c.intensity.push_back(static_cast<float>(pc.intensity[i]));
+  }
+  c.xyz.conservativeResize(3, n);
+  return c;
 }
 
 }  // namespace slamnav::io

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "JsonWriter.h"
+#include "slamnav/io/ImuRateCheck.h"
 
 namespace slamnav::io {
 namespace {
@@ -129,6 +130,8 @@ std::string reportToText(const StreamReport& r) {
   if (r.imu.queries)
     o << "lidar-IMU association: " << r.imu.bracketed << " of " << r.imu.queries << " bracketed ("
       << r.imu.missing_before << " without IMU before, " << r.imu.missing_after << " without IMU after)\n";
+  for (const auto& c : checkImuRates(r))
+    if (!c.ok) o << "WARNING: " << c.message << "\n";
   o << "\nstamp issues: " << r.issue_count << "\n";
   for (std::size_t i = 0; i < r.issues.size() && i < kTextIssues; ++i) {
     const auto& is = r.issues[i];
@@ -156,6 +159,12 @@ std::string reportToJson(const StreamReport& r) {
   j.value("inferred_action_stamps", r.inferred_action_stamps);
   j.beginObject("imu_association").value("queries", r.imu.queries).value("bracketed", r.imu.bracketed);
   j.value("missing_before", r.imu.missing_before).value("missing_after", r.imu.missing_after).endObject();
+  j.beginArray("imu_rate_checks");
+  for (const auto& c : checkImuRates(r)) {
+    j.beginObject().value("imu", c.imu_label).value("lidar", c.lidar_label).value("imu_hz", c.imu_hz);
+    j.value("lidar_hz", c.lidar_hz).value("ok", c.ok).value("message", c.message).endObject();
+  }
+  j.endArray();
   issuesJson(j, r);
   j.endObject();
   return j.str() + "\n";

@@ -4,14 +4,9 @@
 
 namespace slamnav::slam {
 
-MapConfig loadMapConfig(config::Loader& loader) {
-  MapConfig c;
-  c.pipeline = loader.load<PipelineParams>("pipeline");
-  c.ingest = io::loadIngestParams(loader);
+void loadLidar2DSections(config::Loader& loader, MapConfig& c) {
   c.slam2d = loadSlam2DConfig(loader);
   c.mapping = mapping::loadMappingConfig(loader);
-  loader.finish();
-  return c;
 }
 
 }  // namespace slamnav::slam

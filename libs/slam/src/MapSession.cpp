@@ -1,13 +1,11 @@
 #include "slamnav/slam/MapSession.h"
 
 #include "Slam2DSession.h"
-#include "slamnav/common/Error.h"
 
 namespace slamnav::slam {
 
-std::unique_ptr<MapSession> makeMapSession(const MapConfig& cfg, const std::string& out_dir) {
-  if (cfg.pipeline.type == "lidar2d") return std::make_unique<Slam2DSession>(cfg, out_dir);
-  throw common::ConfigError("", "pipeline", "type", "no pipeline named '" + cfg.pipeline.type + "'");
+std::unique_ptr<MapSession> makeLidar2DSession(const MapConfig& cfg, const std::string& out_dir) {
+  return std::make_unique<Slam2DSession>(cfg, out_dir);
 }
 
 }  // namespace slamnav::slam

@@ -3,3 +3,7 @@ slamnav_add_test(unit_io
           test_ingest_params.cpp test_stream_synthetic.cpp test_carmen_stream.cpp test_text_file.cpp
   DEPS slamnav::io slamnav::config mrpt::obs mrpt::poses
   LABELS unit)
+slamnav_add_test(unit_io3d
+  SOURCES test_io3d.cpp
+  DEPS slamnav::io slamnav::config mrpt::obs
+  LABELS unit)

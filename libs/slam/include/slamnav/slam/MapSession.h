@@ -42,6 +42,10 @@ class MapSession {
 };
 
 /// The session for cfg.pipeline.type writing into out_dir (which must exist).
+/// Defined in libs/slam3d (MapFactory.cpp), which sees both pipelines.
 std::unique_ptr<MapSession> makeMapSession(const MapConfig& cfg, const std::string& out_dir);
+
+/// The 2D lidar pipeline's session (what makeMapSession returns for lidar2d).
+std::unique_ptr<MapSession> makeLidar2DSession(const MapConfig& cfg, const std::string& out_dir);
 
 }  // namespace slamnav::slam

@@ -1,0 +1,132 @@
+// The 3D lidar-inertial SLAM core (LIO-SAM shape), fed in time order:
+//   IMU samples (base frame) -> static initialisation (gyro bias, gravity
+//   direction), rotation prediction, deskew motion, preintegration;
+//   sweeps (base frame, per-point time) -> deskew -> preprocess ->
+//   scan-to-local-map registration with the IMU prior (odometry3d) ->
+//   keyframes -> SE(3) graph with odometry, IMU, GNSS and verified loops;
+//   GNSS fixes (local ENU) -> aligned to the map, gated, factors.
+// Pure: no MRPT, no files. finish() solves in batch; trajectory() then has a
+// pose for every sweep.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "slamnav/imu/StaticInitializer.h"
+#include "slamnav/odometry3d/Cloud3.h"
+#include "slamnav/odometry3d/Deskew.h"
+#include "slamnav/odometry3d/LidarOdometry3D.h"
+#include "slamnav/slam3d/ImuBuffer.h"
+#include "slamnav/slam3d/KeyframeGraph3D.h"
+#include "slamnav/slam3d/KeyframeSelector3D.h"
+#include "slamnav/slam3d/Lio3DConfig.h"
+
+namespace slamnav::slam3d {
+
+struct Lio3DStats {
+  std::size_t sweeps = 0, keyframes = 0, registration_failures = 0, degenerate = 0;
+  std::size_t imu_deskewed = 0, imu_predicted = 0, imu_fallback = 0;  ///< sweeps with/without IMU coverage
+  std::size_t gnss_fixes = 0, gnss_factors = 0, gnss_gated = 0;
+  bool gnss_aligned = false;
+  std::size_t loop_candidates = 0, loops_accepted = 0, loops_rejected = 0;
+  std::size_t max_local_map_points = 0;
+  std::string static_init = "not run";  ///< StaticInitStatus name, or "no imu"
+  double sweep_seconds_sum = 0, sweep_seconds_max = 0;
+  double final_chi2 = 0;
+  std::string final_termination;
+  std::vector<std::string> warnings;  ///< first ones (IMU problems, init)
+};
+
+struct SweepResult {
+  Eigen::Isometry3d T_map_base = Eigen::Isometry3d::Identity();
+  bool registered = false;
+  bool keyframe = false;
+  std::size_t local_map_points = 0;
+  double seconds = 0;
+};
+
+struct LoopRecord {
+  std::size_t query = 0, candidate = 0;
+  double distance_m = 0, fitness_m = 0, overlap = 0, correction_m = 0;
+  bool accepted = false;
+  std::string reason;
+};
+
+class Lio3D {
+ public:
+  explicit Lio3D(const Lio3DConfig& cfg);
+  ~Lio3D();
+
+  /// A sample in the base frame. Problems (dropped samples, gaps) are counted and returned.
+  std::optional<std::string> addImu(const imu::ImuSample& s);
+  /// A GNSS fix in local ENU with its per-axis standard deviations.
+  void addGnss(double stamp_s, const Eigen::Vector3d& enu, const Eigen::Vector3d& sigma_m);
+  /// A sweep in the base frame; time_s relative to stamp_s (empty: no deskew).
+  SweepResult addSweep(const odometry3d::Cloud3& sweep_in_base);
+  void finish();
+
+  struct TrajectoryPose {
+    double stamp_s;
+    Eigen::Isometry3d T_map_base;
+  };
+  /// One pose per sweep from the current (after finish(): final) keyframe poses.
+  std::vector<TrajectoryPose> trajectory() const;
+  std::vector<TrajectoryPose> keyframePoses() const;
+  /// Keyframe clouds (base frame, preprocessed) for maps.
+  const std::vector<odometry3d::Cloud3>& keyframeClouds() const { return kf_clouds_; }
+  const KeyframeGraph3D& graph() const { return *graph_; }
+  const Lio3DStats& stats() const { return stats_; }
+  const std::vector<LoopRecord>& loops() const { return loop_records_; }
+
+ private:
+  void initialize(double stamp_s);
+  odometry3d::SweepMotion sweepMotion(const odometry3d::Cloud3& c);
+  Matrix6d odometryInformation(const Matrix6d& info) const;
+  void addKeyframe(const odometry3d::Cloud3& cloud, const Eigen::Isometry3d& T_odom_base, double stamp_s);
+  void processGnss();
+  void searchLoop(std::size_t k);
+  void warn(const std::string& w);
+
+  Lio3DConfig cfg_;
+  odometry3d::LidarOdometry3D odo_;
+  std::unique_ptr<odometry3d::Registration3D> loop_matcher_;
+  KeyframeSelector3D selector_;
+  std::unique_ptr<KeyframeGraph3D> graph_;
+  ImuBuffer imu_;
+  bool initialized_ = false;
+  imu::ImuBias bias_;
+  Eigen::Isometry3d T_map_odom0_ = Eigen::Isometry3d::Identity();  ///< gravity alignment of the first pose
+  std::optional<double> prev_stamp_s_;
+  Eigen::Isometry3d prev_T_odom_base_ = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d v_odom_ = Eigen::Vector3d::Zero();  ///< velocity of the base in odom
+  Eigen::Vector3d w_base_ = Eigen::Vector3d::Zero();  ///< angular rate in base
+  Matrix6d last_information_ = Matrix6d::Identity() * 1e4;  ///< of the last registered sweep
+  // Keyframes
+  std::vector<odometry3d::Cloud3> kf_clouds_;
+  std::vector<Eigen::Isometry3d> kf_T_odom_;
+  struct SweepRef {
+    double stamp_s;
+    std::size_t kf;
+    Eigen::Isometry3d T_kf_base;
+  };
+  std::vector<SweepRef> sweeps_;
+  // GNSS
+  struct Fix {
+    double stamp_s;
+    Eigen::Vector3d enu, sigma;
+  };
+  std::deque<Fix> fixes_;
+  std::deque<std::size_t> gnss_pending_;  ///< keyframes waiting for a fix after their stamp
+  std::vector<std::pair<std::size_t, Fix>> gnss_unaligned_;  ///< (keyframe, interpolated fix) before alignment
+  std::optional<Eigen::Isometry3d> T_map_enu_;
+  double last_gnss_factor_s_ = -1e18;
+  std::vector<LoopRecord> loop_records_;
+  std::size_t last_loop_kf_ = 0;
+  Lio3DStats stats_;
+};
+
+}  // namespace slamnav::slam3d

@@ -1,0 +1,139 @@
+// INI sections of the 3D lidar-inertial pipeline that belong to slam3d itself:
+// [lio3d] (sensors and what to use), [keyframes3d], [gnss3d], [loop3d].
+// The front end's sections ([preprocess3d], [odometry3d], [matcher3d],
+// [local_map3d]) and the IMU's ([imu], [imu_noise], [imu_static]) are loaded
+// beside them by loadLio3DConfig.
+#pragma once
+
+#include <string>
+
+#include "slamnav/config/Field.h"
+
+namespace slamnav::slam3d {
+
+struct Lio3DParams {
+  std::string cloud_label;  ///< "" = the first 3D cloud label of the log
+  std::string imu_label;    ///< "" = the first IMU label
+  std::string gnss_label;   ///< "" = the first GNSS label
+  bool use_imu = true;      ///< deskew + prediction + IMU factors (false: constant velocity)
+  bool imu_factors = true;  ///< preintegration factors between keyframes (velocity and bias variables)
+  bool use_gnss = true;
+  bool loop_closure = true;
+  double sweep_period_s = 0.1;  ///< sweep duration when points carry no time (azimuth model)
+  double imu_tolerance_s = 0.05;  ///< seed 000 §2.1: the IMU must cover the sweep stamp within this
+  double prior_rotation_scale = 1.0;  ///< scale of the IMU rotation prior's information (0: no prior)
+  double odometry_information_scale = 1.0;  ///< scale of the registration information on odometry edges
+  double max_odometry_information = 1e6;    ///< eigenvalue cap of an odometry edge's information
+  double init_static_s = 1.0;   ///< IMU samples from the start used for static initialisation
+  double map_voxel_m = 0.3;     ///< voxel of the written map.ply / map.pcd
+
+  template <class V>
+  void visit(V& v) {
+    v.field("cloud_label", cloud_label, "sensor label of the sweeps (empty: first 3D cloud label)");
+    v.field("imu_label", imu_label, "sensor label of the IMU (empty: first IMU label)");
+    v.field("gnss_label", gnss_label, "sensor label of the GNSS receiver (empty: first GNSS label)");
+    v.field("use_imu", use_imu, "deskew and predict with the IMU (false: constant velocity)");
+    v.field("imu_factors", imu_factors, "IMU preintegration factors between keyframes");
+    v.field("use_gnss", use_gnss, "GNSS position factors");
+    v.field("loop_closure", loop_closure, "search and add loop closures");
+    v.field("sweep_period_s", sweep_period_s, "sweep duration for azimuth-timed points", config::positive());
+    v.field("imu_tolerance_s", imu_tolerance_s, "IMU coverage needed around a sweep (seed: 50 ms)",
+            config::positive());
+    v.field("prior_rotation_scale", prior_rotation_scale, "weight of the IMU rotation prior (0 = none)",
+            config::nonNegative());
+    v.field("odometry_information_scale", odometry_information_scale, "scale of odometry edge information",
+            config::positive());
+    v.field("max_odometry_information", max_odometry_information, "eigenvalue cap of odometry information",
+            config::positive());
+    v.field("init_static_s", init_static_s, "IMU window for static initialisation", config::positive());
+    v.field("map_voxel_m", map_voxel_m, "voxel of the written point map", config::positive());
+  }
+  void validate() const {}
+};
+
+struct Keyframe3DParams {
+  double distance_m = 1.0;   ///< new keyframe after this translation ...
+  double angle_deg = 10.0;   ///< ... or this rotation
+  double max_interval_s = 5.0;  ///< ... or this long
+  // Speed-adaptive distance (seed 000): distance = clamp(speed * adaptive_time_s, distance_m, adaptive_max_m).
+  bool speed_adaptive = true;
+  double adaptive_time_s = 0.3;
+  double adaptive_max_m = 3.0;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("distance_m", distance_m, "translation for a new keyframe", config::positive());
+    v.field("angle_deg", angle_deg, "rotation for a new keyframe", config::positive());
+    v.field("max_interval_s", max_interval_s, "longest time between keyframes", config::positive());
+    v.field("speed_adaptive", speed_adaptive, "grow the distance with speed");
+    v.field("adaptive_time_s", adaptive_time_s, "adaptive distance = speed * this", config::positive());
+    v.field("adaptive_max_m", adaptive_max_m, "largest adaptive distance", config::positive());
+  }
+  void validate() const {
+    if (adaptive_max_m < distance_m) throw config::InvalidParam("adaptive_max_m", "must be >= distance_m");
+  }
+};
+
+struct Gnss3DParams {
+  double lever_x_m = 0, lever_y_m = 0, lever_z_m = 0;  ///< antenna in the base frame
+  int min_fix_quality = 1;          ///< NMEA quality below: ignored
+  double sigma_horizontal_m = 1.0;  ///< per fix, scaled by HDOP when given
+  double sigma_vertical_m = 2.0;    ///< RMC fixes (no altitude) get 1000x this
+  bool use_hdop = true;
+  double align_min_distance_m = 10.0;  ///< path length before the ENU -> map yaw is estimated
+  double align_min_fixes = 10;
+  double gate_chi2 = 11.34;          ///< Mahalanobis gate (3 dof, 99 %) against the predicted position
+  double min_interval_s = 0.5;       ///< at most one factor per keyframe and per this long
+  std::string kernel = "huber";
+  double kernel_width = 2.0;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("lever_x_m", lever_x_m, "antenna x in the base frame", config::anyValue());
+    v.field("lever_y_m", lever_y_m, "antenna y in the base frame", config::anyValue());
+    v.field("lever_z_m", lever_z_m, "antenna z in the base frame", config::anyValue());
+    v.field("min_fix_quality", min_fix_quality, "NMEA fix quality needed", config::between(0, 9));
+    v.field("sigma_horizontal_m", sigma_horizontal_m, "horizontal std of a fix", config::positive());
+    v.field("sigma_vertical_m", sigma_vertical_m, "vertical std of a fix", config::positive());
+    v.field("use_hdop", use_hdop, "scale sigma_horizontal_m by HDOP");
+    v.field("align_min_distance_m", align_min_distance_m, "travel before aligning ENU to the map",
+            config::positive());
+    v.field("align_min_fixes", align_min_fixes, "fixes before aligning ENU to the map", config::atLeast(3));
+    v.field("gate_chi2", gate_chi2, "Mahalanobis gate of a fix", config::positive());
+    v.field("min_interval_s", min_interval_s, "shortest time between two GNSS factors", config::nonNegative());
+    v.field("kernel", kernel, "robust kernel of GNSS factors", config::Choices{{"none", "huber", "cauchy", "dcs"}});
+    v.field("kernel_width", kernel_width, "robust kernel width", config::positive());
+  }
+  void validate() const {}
+};
+
+struct Loop3DParams {
+  double search_radius_m = 10.0;     ///< candidates within this (plus 3 sigma of the marginal)
+  double min_separation_s = 30.0;    ///< a candidate is this much older than the query
+  int every_keyframes = 2;           ///< search from every n-th keyframe
+  int submap_keyframes = 10;         ///< keyframes either side of the candidate in its submap
+  double max_fitness_m = 0.3;        ///< accept: RMS inlier distance below
+  double min_overlap = 0.4;          ///< accept: fraction of points with a neighbour
+  double max_correction_m = 15.0;    ///< accept: the loop moves the query less than this
+  double information_scale = 1.0;
+  std::string kernel = "dcs";
+  double kernel_width = 5.0;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("search_radius_m", search_radius_m, "candidate distance", config::positive());
+    v.field("min_separation_s", min_separation_s, "candidate must be this much older", config::positive());
+    v.field("every_keyframes", every_keyframes, "search from every n-th keyframe", config::atLeast(1));
+    v.field("submap_keyframes", submap_keyframes, "keyframes either side in a candidate submap",
+            config::between(0, 100));
+    v.field("max_fitness_m", max_fitness_m, "accept below this RMS inlier distance", config::positive());
+    v.field("min_overlap", min_overlap, "accept above this overlap", config::between(0, 1));
+    v.field("max_correction_m", max_correction_m, "reject loops that move the query more", config::positive());
+    v.field("information_scale", information_scale, "scale of loop edge information", config::positive());
+    v.field("kernel", kernel, "robust kernel of loop factors", config::Choices{{"none", "huber", "cauchy", "dcs"}});
+    v.field("kernel_width", kernel_width, "robust kernel width", config::positive());
+  }
+  void validate() const {}
+};
+
+}  // namespace slamnav::slam3d

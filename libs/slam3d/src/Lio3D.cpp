@@ -1,0 +1,339 @@
+#include "slamnav/slam3d/Lio3D.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "slamnav/backend/RobustKernel.h"
+#include "slamnav/odometry3d/Deskew.h"
+#include "slamnav/odometry3d/Preprocess3D.h"
+#include "slamnav/odometry3d/Target3D.h"
+#include "slamnav/slam3d/GnssAlignment.h"
+
+namespace slamnav::slam3d {
+
+using odometry3d::Cloud3;
+
+namespace {
+constexpr std::size_t kMaxWarnings = 50;
+
+KeyframeGraph3DParams graphParams(const Lio3DConfig& c) {
+  KeyframeGraph3DParams g;
+  g.incremental = c.incremental;
+  g.imu_factors = c.lio.use_imu && c.lio.imu_factors;
+  g.noise = c.imu_noise;
+  g.gravity_mps2 = c.imu.gravity_mps2;
+  return g;
+}
+
+/// Symmetric, eigenvalues clamped to [floor, cap].
+Matrix6d clampInformation(const Matrix6d& info, double floor, double cap) {
+  const Matrix6d S = 0.5 * (info + info.transpose());
+  Eigen::SelfAdjointEigenSolver<Matrix6d> es(S);
+  if (es.info() != Eigen::Success || !S.allFinite()) return Matrix6d::Identity() * floor;
+  const Eigen::Matrix<double, 6, 1> ev = es.eigenvalues().cwiseMax(floor).cwiseMin(cap);
+  return es.eigenvectors() * ev.asDiagonal() * es.eigenvectors().transpose();
+}
+}  // namespace
+
+Lio3D::Lio3D(const Lio3DConfig& cfg)
+    : cfg_(cfg),
+      odo_(cfg.odometry),
+      loop_matcher_(odometry3d::makeRegistration3D(cfg.loop_matcher)),
+      selector_(cfg.keyframes),
+      graph_(std::make_unique<KeyframeGraph3D>(graphParams(cfg))),
+      imu_(cfg.imu.max_sample_gap_s, cfg.lio.imu_tolerance_s) {}
+
+Lio3D::~Lio3D() = default;
+
+void Lio3D::warn(const std::string& w) {
+  if (stats_.warnings.size() < kMaxWarnings) stats_.warnings.push_back(w);
+}
+
+std::optional<std::string> Lio3D::addImu(const imu::ImuSample& s) {
+  if (!cfg_.lio.use_imu) return std::nullopt;
+  auto problem = imu_.add(s);
+  if (problem) warn(*problem);
+  return problem;
+}
+
+void Lio3D::addGnss(double stamp_s, const Eigen::Vector3d& enu, const Eigen::Vector3d& sigma_m) {
+  if (!cfg_.lio.use_gnss) return;
+  ++stats_.gnss_fixes;
+  fixes_.push_back({stamp_s, enu, sigma_m});
+  while (fixes_.size() > 2 && fixes_[1].stamp_s < stamp_s - 5.0) fixes_.pop_front();
+  processGnss();
+}
+
+void Lio3D::initialize(double stamp_s) {
+  initialized_ = true;
+  if (!cfg_.lio.use_imu || imu_.empty()) {
+    stats_.static_init = cfg_.lio.use_imu ? "no imu samples" : "imu off";
+    return;
+  }
+  const double t0 = imu_.firstStamp();
+  const auto samples = imu_.samplesBetween(t0, std::min(stamp_s, t0 + cfg_.lio.init_static_s));
+  const imu::StaticInitResult r = imu::initializeStatic(samples, cfg_.imu_static, cfg_.imu.gravity_mps2);
+  stats_.static_init = imu::toString(r.status);
+  if (r.status == imu::StaticInitStatus::Ok || r.status == imu::StaticInitStatus::BiasNotConverged) {
+    T_map_odom0_.linear() = r.R_w_b;  // roll/pitch from gravity, yaw 0
+    if (r.status == imu::StaticInitStatus::Ok) bias_.gyro_radps = r.gyro_bias_radps;
+  }
+  if (r.status != imu::StaticInitStatus::Ok)
+    warn("IMU static initialisation: " + stats_.static_init + " (gyro bias left at 0" +
+         std::string(r.status == imu::StaticInitStatus::BiasNotConverged ? ", gravity direction used)" : ", level start)"));
+}
+
+odometry3d::SweepMotion Lio3D::sweepMotion(const Cloud3& c) {
+  const auto [tmin_it, tmax_it] = std::minmax_element(c.time_s.begin(), c.time_s.end());
+  const double t0 = c.stamp_s + *tmin_it, t1 = c.stamp_s + *tmax_it;
+  const Eigen::Vector3d v_base = prev_T_odom_base_.linear().transpose() * v_odom_;
+  if (cfg_.lio.use_imu && imu_.covers(t0, t1)) {
+    ++stats_.imu_deskewed;
+    constexpr int kSteps = 10;
+    std::vector<double> rel, abs;
+    for (int i = 0; i <= kSteps; ++i) {
+      rel.push_back(*tmin_it + (*tmax_it - *tmin_it) * i / kSteps);
+      abs.push_back(c.stamp_s + rel.back());
+    }
+    if (rel.back() <= rel.front()) return odometry3d::SweepMotion::constantVelocity(v_base, w_base_);
+    const auto R = imu_.rotationsAt(c.stamp_s, abs, bias_.gyro_radps);
+    std::vector<Eigen::Isometry3d> T(R.size(), Eigen::Isometry3d::Identity());
+    for (std::size_t i = 0; i < R.size(); ++i) {
+      T[i].linear() = R[i];
+      T[i].translation() = v_base * rel[i];
+    }
+    return odometry3d::SweepMotion::fromSamples(rel, T);
+  }
+  ++stats_.imu_fallback;
+  return odometry3d::SweepMotion::constantVelocity(v_base, w_base_);
+}
+
+Matrix6d Lio3D::odometryInformation(const Matrix6d& info) const {
+  return clampInformation(info * cfg_.lio.odometry_information_scale, 1.0, cfg_.lio.max_odometry_information);
+}
+
+SweepResult Lio3D::addSweep(const Cloud3& sweep) {
+  const auto t_start = std::chrono::steady_clock::now();
+  if (!initialized_) initialize(sweep.stamp_s);
+  ++stats_.sweeps;
+  const double stamp = sweep.stamp_s;
+
+  // Deskew (IMU rotation + velocity, or constant velocity).
+  Cloud3 deskewed = sweep;
+  if (sweep.hasTime() && prev_stamp_s_) deskewed = odometry3d::deskew(sweep, sweepMotion(sweep));
+  Cloud3 cloud = odometry3d::preprocess(deskewed, cfg_.preprocess);
+  cloud.stamp_s = stamp;
+
+  // Prediction: constant velocity, with the rotation from the gyro when it covers the interval.
+  Eigen::Isometry3d pred = odo_.predictConstantVelocity(stamp);
+  Matrix6d prior = Matrix6d::Zero();
+  if (prev_stamp_s_ && cfg_.lio.use_imu && imu_.covers(*prev_stamp_s_, stamp)) {
+    const double dt = stamp - *prev_stamp_s_;
+    const Eigen::Matrix3d dR = imu_.rotationsAt(*prev_stamp_s_, {stamp}, bias_.gyro_radps).front();
+    pred.linear() = prev_T_odom_base_.linear() * dR;
+    const double s2 = cfg_.imu_noise.gyro_noise_density * cfg_.imu_noise.gyro_noise_density * dt +
+                      std::pow(1e-3 * dt, 2) + 1e-8;
+    if (cfg_.lio.prior_rotation_scale > 0)
+      prior.bottomRightCorner<3, 3>() = Eigen::Matrix3d::Identity() * (cfg_.lio.prior_rotation_scale / s2);
+    ++stats_.imu_predicted;
+  }
+  const odometry3d::Registration3DResult r = odo_.update(cloud, pred, prior);
+  const bool first = !prev_stamp_s_;
+  const bool registered = r.converged || first;
+  if (!registered) ++stats_.registration_failures;
+  if (r.degenerate) ++stats_.degenerate;
+  const Eigen::Isometry3d T = r.T_target_source;
+  if (registered && !first) last_information_ = r.information;
+
+  if (prev_stamp_s_ && stamp > *prev_stamp_s_) {
+    const double dt = stamp - *prev_stamp_s_;
+    const Eigen::Isometry3d d = prev_T_odom_base_.inverse() * T;
+    v_odom_ = (T.translation() - prev_T_odom_base_.translation()) / dt;
+    w_base_ = Eigen::AngleAxisd(d.linear()).angle() / dt * Eigen::AngleAxisd(d.linear()).axis();
+  }
+  prev_stamp_s_ = stamp;
+  prev_T_odom_base_ = T;
+  stats_.max_local_map_points = std::max(stats_.max_local_map_points, odo_.localMapSize());
+
+  SweepResult out;
+  out.registered = registered;
+  if (selector_.decide(stamp, T, v_odom_.norm())) {
+    addKeyframe(cloud, T, stamp);
+    out.keyframe = true;
+  }
+  const std::size_t kf = kf_T_odom_.size() - 1;
+  sweeps_.push_back({stamp, kf, kf_T_odom_[kf].inverse() * T});
+  out.T_map_base = graph_->pose(kf) * sweeps_.back().T_kf_base;
+  out.local_map_points = odo_.localMapSize();
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  stats_.sweep_seconds_sum += out.seconds;
+  stats_.sweep_seconds_max = std::max(stats_.sweep_seconds_max, out.seconds);
+  imu_.dropBefore(stamp - 2.0 * std::max(1.0, cfg_.keyframes.max_interval_s));
+  return out;
+}
+
+void Lio3D::addKeyframe(const Cloud3& cloud, const Eigen::Isometry3d& T_odom_base, double stamp_s) {
+  const std::size_t k = kf_T_odom_.size();
+  std::optional<imu::PreintegratedImu> pre;
+  Eigen::Isometry3d guess = T_map_odom0_ * T_odom_base, rel = Eigen::Isometry3d::Identity();
+  Matrix6d info = Matrix6d::Identity();
+  Eigen::Vector3d v_map = T_map_odom0_.linear() * v_odom_;
+  if (k > 0) {
+    rel = kf_T_odom_[k - 1].inverse() * T_odom_base;
+    const Eigen::Isometry3d prev_map = graph_->pose(k - 1);
+    guess = prev_map * rel;
+    v_map = prev_map.linear() * kf_T_odom_[k - 1].linear().transpose() * v_odom_;
+    // Odometry edge information: the registration's, clamped (it sizes a scan-to-map match, not the
+    // drift between keyframes, so a cap keeps the graph from trusting it absolutely).
+    info = odometryInformation(last_information_);
+    const double t_prev = graph_->stamp(k - 1);
+    if (graph_->size() > 0 && cfg_.lio.use_imu && cfg_.lio.imu_factors && imu_.covers(t_prev, stamp_s))
+      pre = imu_.preintegrate(t_prev, stamp_s, cfg_.imu_noise, graph_->bias(k - 1));
+  }
+  graph_->addKeyframe(stamp_s, guess, rel, info, pre, v_map, bias_);
+  kf_T_odom_.push_back(T_odom_base);
+  kf_clouds_.push_back(cloud);
+  ++stats_.keyframes;
+  if (cfg_.lio.use_gnss) gnss_pending_.push_back(k);
+  processGnss();
+  graph_->update();
+  if (cfg_.lio.use_imu && cfg_.lio.imu_factors) bias_ = graph_->bias(k);
+  if (cfg_.lio.loop_closure && k > 0 && k >= last_loop_kf_ + std::size_t(cfg_.loop.every_keyframes)) searchLoop(k);
+}
+
+void Lio3D::processGnss() {
+  // Each pending keyframe gets the fix interpolated at its stamp once a fix after it arrived.
+  while (!gnss_pending_.empty() && fixes_.size() >= 2) {
+    const std::size_t k = gnss_pending_.front();
+    const double t = graph_->stamp(k);
+    if (fixes_.back().stamp_s < t) break;
+    gnss_pending_.pop_front();
+    const Fix* a = nullptr;
+    const Fix* b = nullptr;
+    for (std::size_t i = 0; i + 1 < fixes_.size(); ++i)
+      if (fixes_[i].stamp_s <= t && fixes_[i + 1].stamp_s >= t) {
+        a = &fixes_[i];
+        b = &fixes_[i + 1];
+      }
+    if (!a || b->stamp_s - a->stamp_s > 1.5) continue;
+    if (t - last_gnss_factor_s_ < cfg_.gnss.min_interval_s) continue;
+    const double u = b->stamp_s > a->stamp_s ? (t - a->stamp_s) / (b->stamp_s - a->stamp_s) : 0.0;
+    Fix f{t, (1 - u) * a->enu + u * b->enu, a->sigma.cwiseMax(b->sigma)};
+    const Eigen::Vector3d lever(cfg_.gnss.lever_x_m, cfg_.gnss.lever_y_m, cfg_.gnss.lever_z_m);
+    if (!T_map_enu_) {
+      gnss_unaligned_.push_back({k, f});
+      std::vector<Eigen::Vector3d> enu, map;
+      double length = 0;
+      for (std::size_t i = 0; i < gnss_unaligned_.size(); ++i) {
+        enu.push_back(gnss_unaligned_[i].second.enu);
+        map.push_back(graph_->pose(gnss_unaligned_[i].first) * lever);
+        if (i > 0) length += (map[i] - map[i - 1]).norm();
+      }
+      if (length < cfg_.gnss.align_min_distance_m || double(enu.size()) < cfg_.gnss.align_min_fixes) continue;
+      T_map_enu_ = fitYawTranslation(enu, map);
+      if (!T_map_enu_) continue;
+      stats_.gnss_aligned = true;
+      for (const auto& [kk, ff] : gnss_unaligned_) {
+        const Eigen::Vector3d s = ff.sigma;
+        graph_->addGnss(kk, *T_map_enu_ * ff.enu, Eigen::Vector3d(s.cwiseProduct(s).cwiseInverse()).asDiagonal(),
+                        lever, backend::makeRobustKernel(cfg_.gnss.kernel, cfg_.gnss.kernel_width));
+        ++stats_.gnss_factors;
+      }
+      gnss_unaligned_.clear();
+      last_gnss_factor_s_ = t;
+      continue;
+    }
+    const Eigen::Vector3d p_map = *T_map_enu_ * f.enu;
+    const Eigen::Vector3d predicted = graph_->pose(k) * lever;
+    Eigen::Matrix3d cov = f.sigma.cwiseProduct(f.sigma).asDiagonal();
+    if (const auto m = graph_->marginal(k)) cov += m->topLeftCorner<3, 3>();
+    if (mahalanobis2(p_map - predicted, cov) > cfg_.gnss.gate_chi2) {
+      ++stats_.gnss_gated;
+      continue;
+    }
+    graph_->addGnss(k, p_map, Eigen::Matrix3d(f.sigma.cwiseProduct(f.sigma).cwiseInverse().asDiagonal()), lever,
+                    backend::makeRobustKernel(cfg_.gnss.kernel, cfg_.gnss.kernel_width));
+    ++stats_.gnss_factors;
+    last_gnss_factor_s_ = t;
+  }
+}
+
+void Lio3D::searchLoop(std::size_t k) {
+  last_loop_kf_ = k;
+  const Eigen::Isometry3d Tk = graph_->pose(k);
+  double radius = cfg_.loop.search_radius_m;
+  if (const auto m = graph_->marginal(k)) radius += 3.0 * std::sqrt(std::max(0.0, m->topLeftCorner<3, 3>().trace()));
+  std::optional<std::size_t> best;
+  double best_d = 1e18;
+  for (std::size_t j = 0; j < k; ++j) {
+    if (graph_->stamp(k) - graph_->stamp(j) < cfg_.loop.min_separation_s) continue;
+    const double d = (graph_->pose(j).translation() - Tk.translation()).norm();
+    if (d < radius && d < best_d) {
+      best_d = d;
+      best = j;
+    }
+  }
+  if (!best) return;
+  ++stats_.loop_candidates;
+  const std::size_t j = *best;
+  // Submap of the candidate's neighbours in the candidate's frame.
+  const Eigen::Isometry3d Tj_inv = graph_->pose(j).inverse();
+  const int n = cfg_.loop.submap_keyframes;
+  odometry3d::Target3D target(cfg_.odometry.local_map.target);
+  for (long i = std::max<long>(0, long(j) - n); i <= std::min<long>(long(k) - 1, long(j) + n); ++i) {
+    if (graph_->stamp(k) - graph_->stamp(std::size_t(i)) < cfg_.loop.min_separation_s) continue;
+    const Eigen::Isometry3f T = (Tj_inv * graph_->pose(std::size_t(i))).cast<float>();
+    target.insert((T * kf_clouds_[std::size_t(i)].xyz.colwise().homogeneous()).topRows<3>());
+  }
+  const Eigen::Isometry3d guess = Tj_inv * Tk;
+  const odometry3d::Registration3DResult r = loop_matcher_->align(kf_clouds_[k], target, guess);
+  LoopRecord rec;
+  rec.query = k;
+  rec.candidate = j;
+  rec.distance_m = best_d;
+  rec.fitness_m = r.fitness_m;
+  rec.overlap = r.overlap;
+  rec.correction_m = (r.T_target_source.translation() - guess.translation()).norm();
+  if (!r.converged) rec.reason = "registration: " + r.termination;
+  else if (r.fitness_m > cfg_.loop.max_fitness_m) rec.reason = "fitness";
+  else if (r.overlap < cfg_.loop.min_overlap) rec.reason = "overlap";
+  else if (rec.correction_m > cfg_.loop.max_correction_m) rec.reason = "correction";
+  rec.accepted = rec.reason.empty();
+  if (rec.accepted) {
+    rec.reason = "accepted";
+    graph_->addLoop(j, k, r.T_target_source,
+                    clampInformation(r.information * cfg_.loop.information_scale, 1.0, cfg_.lio.max_odometry_information),
+                    backend::makeRobustKernel(cfg_.loop.kernel, cfg_.loop.kernel_width));
+    graph_->update();
+    ++stats_.loops_accepted;
+  } else {
+    ++stats_.loops_rejected;
+  }
+  loop_records_.push_back(rec);
+}
+
+void Lio3D::finish() {
+  if (graph_->size() == 0) return;
+  backend::OptimizerParams p;
+  p.max_iterations = 50;
+  const backend::OptimizeResult r = graph_->finalSolve(p);
+  stats_.final_chi2 = r.final_chi2;
+  stats_.final_termination = backend::terminationName(r.termination);
+}
+
+std::vector<Lio3D::TrajectoryPose> Lio3D::trajectory() const {
+  std::vector<TrajectoryPose> out;
+  out.reserve(sweeps_.size());
+  for (const auto& s : sweeps_) out.push_back({s.stamp_s, graph_->pose(s.kf) * s.T_kf_base});
+  return out;
+}
+
+std::vector<Lio3D::TrajectoryPose> Lio3D::keyframePoses() const {
+  std::vector<TrajectoryPose> out;
+  for (std::size_t k = 0; k < graph_->size(); ++k) out.push_back({graph_->stamp(k), graph_->pose(k)});
+  return out;
+}
+
+}  // namespace slamnav::slam3d

@@ -1,0 +1,154 @@
+#include "Lio3DSession.h"
+
+#include <mrpt/obs/CObservationIMU.h>
+
+#include <iostream>
+#include <sstream>
+
+#include "Lio3DOutputs.h"
+#include "slamnav/common/AtomicFile.h"
+#include "slamnav/common/PeakMemory.h"
+#include "slamnav/io/CloudPoints.h"
+#include "slamnav/odometry3d/Deskew.h"
+
+namespace slamnav::slam3d {
+
+using io::SensorKind;
+
+Lio3DSession::Lio3DSession(const Lio3DConfig& cfg, const io::IngestParams&, std::string out_dir)
+    : cfg_(cfg),
+      out_dir_(std::move(out_dir)),
+      lio_(cfg),
+      cloud_label_(cfg.lio.cloud_label),
+      imu_label_(cfg.lio.imu_label),
+      gnss_label_(cfg.lio.gnss_label) {}
+
+bool Lio3DSession::accept(const io::Measurement& m, std::string& label) {
+  if (label.empty()) label = m.label;
+  return m.label == label;
+}
+
+void Lio3DSession::add(const io::Measurement& m) {
+  if (m.kind == SensorKind::Imu && accept(m, imu_label_)) {
+    const auto* o = dynamic_cast<const mrpt::obs::CObservationIMU*>(m.obs.get());
+    using namespace mrpt::obs;
+    if (!o || !o->has(IMU_WX) || !o->has(IMU_X_ACC)) {
+      ++imu_without_data_;
+      return;
+    }
+    const Eigen::Matrix3d R = m.T_base_sensor.linear();  // IMU at the base origin (lever arm not modelled)
+    imu::ImuSample s;
+    s.stamp_s = m.stamp_s;
+    s.gyro_radps = R * Eigen::Vector3d(o->get(IMU_WX), o->get(IMU_WY), o->get(IMU_WZ));
+    s.accel_mps2 = R * Eigen::Vector3d(o->get(IMU_X_ACC), o->get(IMU_Y_ACC), o->get(IMU_Z_ACC));
+    if (imu_samples_++ == 0) first_imu_s_ = m.stamp_s;
+    last_imu_s_ = m.stamp_s;
+    lio_.addImu(s);
+    return;
+  }
+  if (m.kind == SensorKind::Gnss && accept(m, gnss_label_)) {
+    const auto fix = io::gnssFix(m);
+    if (!fix || fix->fix_quality < cfg_.gnss.min_fix_quality) {
+      ++gnss_without_fix_;
+      return;
+    }
+    const double scale = cfg_.gnss.use_hdop && fix->hdop > 0 ? fix->hdop : 1.0;
+    const double sh = cfg_.gnss.sigma_horizontal_m * scale;
+    const double sv = cfg_.gnss.sigma_vertical_m * scale * (fix->has_altitude ? 1.0 : 1000.0);
+    lio_.addGnss(m.stamp_s, enu_.toEnu(*fix), Eigen::Vector3d(sh, sh, sv));
+    return;
+  }
+  if (m.kind != SensorKind::Cloud3D || !accept(m, cloud_label_)) return;
+  io::TimedCloud tc = io::timedCloudInSensorFrame(m);
+  if (tc.xyz.cols() == 0) {
+    ++empty_sweeps_;
+    return;
+  }
+  odometry3d::Cloud3 c;
+  c.xyz = std::move(tc.xyz);
+  c.time_s = std::move(tc.time_s);
+  c.ring = std::move(tc.ring);
+  c.intensity = std::move(tc.intensity);
+  c.stamp_s = m.stamp_s;
+  if (!c.hasTime()) {
+    c = odometry3d::assignTimesByAzimuth(c, cfg_.lio.sweep_period_s, /*clockwise=*/true);
+    ++sweeps_timed_by_azimuth_;
+  }
+  if (lio_.stats().sweeps == 0) first_sweep_s_ = m.stamp_s;
+  last_sweep_s_ = m.stamp_s;
+  lio_.addSweep(odometry3d::transformCloud(c, m.T_base_sensor));
+}
+
+common::Json Lio3DSession::finish(const slam::RunInfo& info) {
+  const auto t0 = std::chrono::steady_clock::now();
+  lio_.finish();
+  writeLio3DOutputs(out_dir_, lio_, cfg_.lio.map_voxel_m);
+  slam::RunInfo done = info;
+  done.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  seconds_ = done.seconds;
+  common::Json j = report(done);
+  common::writeFileAtomically(out_dir_ + "/report.json", j.dump() + "\n");
+  for (const auto& w : lio_.stats().warnings) std::cerr << "slamnav map: warning: " << w << "\n";
+  return j;
+}
+
+common::Json Lio3DSession::report(const slam::RunInfo& info) const {
+  const Lio3DStats& s = lio_.stats();
+  common::Json j = common::Json::object();
+  j["pipeline"] = "lio3d";
+  j["input"] = info.input;
+  j["format"] = info.format;
+  j["complete"] = info.complete;
+  j["stop_reason"] = info.stop_reason;
+  j["cloud_label"] = cloud_label_;
+  j["imu_label"] = imu_label_;
+  j["gnss_label"] = gnss_label_;
+  j["sweeps"] = s.sweeps;
+  j["empty_sweeps"] = empty_sweeps_;
+  j["sweeps_timed_by_azimuth"] = sweeps_timed_by_azimuth_;
+  j["keyframes"] = s.keyframes;
+  j["registration_failures"] = s.registration_failures;
+  j["degenerate_sweeps"] = s.degenerate;
+  j["imu_samples"] = imu_samples_;
+  j["imu_without_gyro_or_accel"] = imu_without_data_;
+  j["imu_static_init"] = s.static_init;
+  j["imu_deskewed_sweeps"] = s.imu_deskewed;
+  j["imu_predicted_sweeps"] = s.imu_predicted;
+  j["imu_fallback_sweeps"] = s.imu_fallback;
+  const double imu_hz = last_imu_s_ > first_imu_s_ ? (imu_samples_ - 1) / (last_imu_s_ - first_imu_s_) : 0.0;
+  const double lidar_hz = last_sweep_s_ > first_sweep_s_ ? (s.sweeps - 1) / (last_sweep_s_ - first_sweep_s_) : 0.0;
+  j["imu_rate_hz"] = imu_hz;
+  j["lidar_rate_hz"] = lidar_hz;
+  j["imu_rate_ok"] = imu_samples_ == 0 || lidar_hz == 0 || imu_hz >= 2.0 * lidar_hz;
+  j["gnss_fixes"] = s.gnss_fixes;
+  j["gnss_without_fix"] = gnss_without_fix_;
+  j["gnss_aligned"] = s.gnss_aligned;
+  j["gnss_factors"] = s.gnss_factors;
+  j["gnss_gated"] = s.gnss_gated;
+  j["imu_factors"] = lio_.graph().counts().imu;
+  j["loop_candidates"] = s.loop_candidates;
+  j["loops_accepted"] = s.loops_accepted;
+  j["loops_rejected"] = s.loops_rejected;
+  j["max_local_map_points"] = s.max_local_map_points;
+  j["final_chi2"] = s.final_chi2;
+  j["final_termination"] = s.final_termination;
+  j["sweep_seconds_mean"] = s.sweeps ? s.sweep_seconds_sum / double(s.sweeps) : 0.0;
+  j["sweep_seconds_max"] = s.sweep_seconds_max;
+  j["seconds"] = info.seconds;
+  j["sweeps_per_second"] = info.seconds > 0 ? double(s.sweeps) / info.seconds : 0.0;
+  j["peak_rss_mib"] = common::peakRssMiB();
+  common::Json w = common::Json::array();
+  for (const auto& x : s.warnings) w.push(x);
+  j["warnings"] = w;
+  return j;
+}
+
+std::string Lio3DSession::summary() const {
+  const Lio3DStats& s = lio_.stats();
+  std::ostringstream o;
+  o << s.sweeps << " sweeps, " << s.keyframes << " keyframes, " << s.loops_accepted << " loops accepted / "
+    << s.loops_rejected << " rejected, " << s.gnss_factors << " GNSS factors, " << seconds_ << " s";
+  return o.str();
+}
+
+}  // namespace slamnav::slam3d
