@@ -13,6 +13,7 @@
 #include "slamnav/io/IngestParams.h"
 #include "slamnav/navigation/NavigatorParams.h"
 #include "slamnav/sim/Scenario.h"
+#include "slamnav/sim3d/Scenario3D.h"
 #include "slamnav/slam/MapConfig.h"
 
 namespace fs = std::filesystem;
@@ -73,7 +74,10 @@ TEST(ShippedConfigs, EveryScenarioLoadsStrictly) {
   EXPECT_GE(files.size(), 12u);
   for (const auto& f : files) {
     SCOPED_TRACE(f.string());
-    EXPECT_NO_THROW(sim::loadScenario(f.string(), SLAMNAV_MRPT_DATASETS));
+    if (sim3d::isScenario3DFile(f.string()))  // 3d-*.ini: slamnav simulate's scenarios
+      EXPECT_NO_THROW(sim3d::loadScenario3D(f.string()));
+    else
+      EXPECT_NO_THROW(sim::loadScenario(f.string(), SLAMNAV_MRPT_DATASETS));
   }
 }
 
