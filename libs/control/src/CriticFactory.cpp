@@ -38,7 +38,8 @@ void CriticParams::validate() const {
 CriticList makeCritics(const CriticParams& p) {
   CriticList out;
   for (const auto& n : split(p.critics)) {
-    if (n == "goal_distance") out.push_back(std::make_unique<GoalDistanceCritic>(p.goal_distance_weight, p.lookahead_m, p.forward_point_m));
+    if (n == "goal_distance") out.push_back(std::make_unique<GoalDistanceCritic>(p.goal_distance_weight, p.lookahead_m, p.forward_point_m,
+                                                         p.goal_distance_metric == "grid"));
     else if (n == "path_distance")
       out.push_back(std::make_unique<PathDistanceCritic>(p.path_distance_weight, p.lookahead_m, p.path_distance_scale_m));
     else if (n == "clearance") out.push_back(std::make_unique<ClearanceCritic>(p.clearance_weight));

@@ -36,7 +36,7 @@ ControlResult DwaController::computeCommand(const ControlInput& in) {
   r.cmd = brakingCommand(in.current, dwa_);
   if (in.path_map.empty()) return r;
   CriticContext ctx{in.T_map_base, in.current, in.path_map, in.costmap, dwa_,
-                    closestPathIndex(in.path_map, in.T_map_base.translation())};
+                    closestPathIndex(in.path_map, in.T_map_base.translation()), in.goal_field};
   for (auto& c : critics_) c->prepare(ctx);
   const CollisionChecker checker(in.costmap, footprint_, in.T_map_base, in.scan_points_base, dwa_.scan_margin_m);
 

@@ -136,6 +136,14 @@ NavOutput NavigatorCore::plan(const NavInput& in, const planning::Costmap& live)
   if (!r.ok())
     return fail(reasonOf(r.status), "goal " + std::to_string(goal_index_) + ": " + planning::toString(r.status));
   path_ = planning::smoothPath(r.points, *used, cfg_.smoother).points;
+  if (cfg_.critics.goal_distance_metric == "grid") {
+    // The field covers the path's box grown by half the controller window.
+    Eigen::Vector2d lo = in.T_map_base.translation(), hi = lo;
+    for (const auto& p : path_) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    const Eigen::Vector2d grow = Eigen::Vector2d::Constant(0.5 * cfg_.navigator.local_window_m + 1.0);
+    goal_field_ = planning::distanceFromGoal(*used, goals_[goal_index_].xy_map, cfg_.astar.allow_unknown, lo - grow,
+                                             hi + grow);
+  }
   phase_ = NavPhase::Following;
   return follow(in);
 }
@@ -202,7 +210,8 @@ NavOutput NavigatorCore::follow(const NavInput& in) {
     recoveries_in_row_ = 0;
   const planning::Costmap local =
       layer_.apply(planning::extractWindow(static_, in.T_map_base.translation(), nav.local_window_m), in.stamp_s);
-  const control::ControlResult r = dwa_.computeCommand({in.T_map_base, in.velocity, path_, local, in.obstacles_base});
+  const control::ControlResult r = dwa_.computeCommand(
+      {in.T_map_base, in.velocity, path_, local, in.obstacles_base, goal_field_.empty() ? nullptr : &goal_field_});
   no_legal_cycles_ = r.status == control::ControlStatus::Ok ? 0 : no_legal_cycles_ + 1;
   if (no_legal_cycles_ >= nav.max_no_legal_cycles) return startRecovery(in, "no legal trajectory");
   if (oscillation_.update(in.stamp_s, r.cmd, in.T_map_base)) return startRecovery(in, "oscillating");

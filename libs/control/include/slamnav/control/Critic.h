@@ -4,6 +4,8 @@
 // finally sent (where stateful critics remember it).
 #pragma once
 
+#include "slamnav/planning/GridDistanceField.h"
+
 #include <Eigen/Core>
 #include <memory>
 #include <string>
@@ -24,6 +26,7 @@ struct CriticContext {
   const planning::Costmap& costmap;
   const DwaParams& dwa;
   std::size_t closest_index = 0;  ///< path point nearest to the robot
+  const planning::GridDistanceField* goal_field = nullptr;  ///< travel distance to the goal (may be null)
 };
 
 class Critic {

@@ -20,6 +20,9 @@ struct CriticParams {
   /// The goal critic measures from this far ahead of the rollout's end, so
   /// facing the carrot scores better (DWB's forward_point_distance).
   double forward_point_m = 0.3;
+  /// Goal critic distance: "grid" (travel distance over the costmap from the
+  /// navigator's distance field) or "euclidean" (straight line to the carrot).
+  std::string goal_distance_metric = "grid";
 
   template <class V>
   void visit(V& v) {
@@ -32,6 +35,8 @@ struct CriticParams {
     v.field("lookahead_m", lookahead_m, "carrot distance along the path", config::positive());
     v.field("path_distance_scale_m", path_distance_scale_m, "path offset costing 1", config::positive());
     v.field("forward_point_m", forward_point_m, "goal critic point ahead of the rollout end", config::nonNegative());
+    v.field("goal_distance_metric", goal_distance_metric, "goal critic distance: grid (over the costmap) | euclidean",
+            config::Choices{{"grid", "euclidean"}});
   }
   void validate() const;  ///< every name in `critics` must be known
 };

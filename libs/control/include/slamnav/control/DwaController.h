@@ -6,6 +6,8 @@
 //   4. score the rest with the weighted critics, send the cheapest.
 #pragma once
 
+#include "slamnav/planning/GridDistanceField.h"
+
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -25,6 +27,7 @@ struct ControlInput {
   const std::vector<Eigen::Vector2d>& path_map;     ///< global path to follow
   const planning::Costmap& costmap;                 ///< map frame, dynamic layer applied
   const std::vector<Eigen::Vector2d>& scan_points_base;  ///< raw obstacle points now
+  const planning::GridDistanceField* goal_field = nullptr;  ///< travel distance to the goal (optional)
 };
 
 enum class ControlStatus { Ok, NoLegalTrajectory, EmptyPath };

@@ -25,6 +25,7 @@
 #include "slamnav/planning/AStarPlanner.h"
 #include "slamnav/planning/DynamicLayer.h"
 #include "slamnav/planning/Footprint.h"
+#include "slamnav/planning/GridDistanceField.h"
 #include "slamnav/planning/OccupancyGrid.h"
 
 namespace slamnav::navigation {
@@ -103,6 +104,7 @@ class NavigatorCore {
   std::vector<Goal> goals_;
   std::size_t goal_index_ = 0;
   std::vector<Eigen::Vector2d> path_;
+  planning::GridDistanceField goal_field_;  ///< travel distance to the current goal, rebuilt with every plan
   double request_start_s_ = -1, last_blocked_check_s_ = -1e9, last_plan_s_ = -1e9;
   int no_legal_cycles_ = 0, recoveries_in_row_ = 0;
   bool goal_latched_ = false;  ///< within the goal's xy tolerance: turning to its heading

@@ -2,6 +2,10 @@
 // the goal when closer) from a point forward_m ahead of the rollout's end,
 // over lookahead_m. The forward point makes heading count: turning in place
 // towards the carrot lowers the cost, so a path behind the robot is found.
+// With metric "grid" and a distance field from the goal in the context, the
+// cost is the travel distance over the costmap instead: (D(forward point) -
+// D(robot) + lookahead) / lookahead, clamped to [0, 2] (unreachable = 2), so
+// rollouts into an obstacle corner do not look like progress.
 #pragma once
 
 #include "slamnav/control/Critic.h"
@@ -10,15 +14,18 @@ namespace slamnav::control {
 
 class GoalDistanceCritic : public Critic {
  public:
-  GoalDistanceCritic(double weight, double lookahead_m, double forward_m)
-      : Critic(weight), lookahead_m_(lookahead_m), forward_m_(forward_m) {}
+  GoalDistanceCritic(double weight, double lookahead_m, double forward_m, bool grid_metric = false)
+      : Critic(weight), lookahead_m_(lookahead_m), forward_m_(forward_m), grid_metric_(grid_metric) {}
   std::string name() const override { return "goal_distance"; }
   void prepare(const CriticContext& ctx) override;
   double score(const Trajectory& t) const override;
 
  private:
   double lookahead_m_, forward_m_;
+  bool grid_metric_;
   Eigen::Vector2d carrot_ = Eigen::Vector2d::Zero();
+  const planning::GridDistanceField* field_ = nullptr;  ///< this cycle's, when used
+  double robot_distance_m_ = 0;
 };
 
 /// Index of the path point lookahead_m of arc length after `from` (or the last).
