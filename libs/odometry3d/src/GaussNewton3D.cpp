@@ -73,7 +73,8 @@ Step6 solveStep(const Matrix6d& H, const Vector6d& g, const Matrix6d& H_geom, do
 }
 
 LinearSystem6 icpSystem(const Eigen::Matrix3Xf& source, const Target3D& target, const Eigen::Isometry3d& T,
-                        double max_dist_m, const std::string& kernel_name, double kernel_scale_m) {
+                        double max_dist_m, const std::string& kernel_name, double kernel_scale_m,
+                        double point_weight) {
   const odometry::RobustKernel kernel{odometry::kernelFromString(kernel_name), kernel_scale_m};
   const Eigen::Matrix3d R = T.rotation();
   const Eigen::Matrix3f Rf = R.cast<float>();
@@ -99,11 +100,15 @@ LinearSystem6 icpSystem(const Eigen::Matrix3Xf& source, const Target3D& target, 
       sys.g += w * j.transpose() * r;
       sys.H_plane += w * jj;
       sys.sum2_plane += r * r;
+      sys.sum2_residual += r * r;
       ++sys.plane_pairs;
     } else {
-      const double w = kernel.weight(e.norm());
+      // Point-to-point only as a weak helper: against a differently sampled
+      // target it pulls towards the sample pattern (a bias of millimetres).
+      const double w = point_weight * kernel.weight(e.norm());
       sys.H += w * J.transpose() * J;
       sys.g += w * J.transpose() * e;
+      sys.sum2_residual += e.squaredNorm();
     }
     sys.sum2_point += nb->distance2;
     ++sys.pairs;
@@ -167,7 +172,7 @@ Registration3DResult evaluateAlignment3D(const Cloud3& source, const Target3D& t
   const detail::LinearSystem6 sys = detail::icpSystem(source.xyz, target, T, p.inlier_distance_m, "none", 1.0);
   q.overlap = double(sys.pairs) / double(source.size());
   if (sys.pairs == 0) return q;
-  q.fitness_m = std::sqrt(sys.sum2_point / double(sys.pairs));
+  q.fitness_m = std::sqrt(sys.sum2_residual / double(sys.pairs));
   const Matrix6d& Hg = sys.plane_pairs >= 6 ? sys.H_plane : sys.H;
   const double dof = std::max(1.0, double(sys.plane_pairs) - 6.0);
   const double sigma2 = std::max(sys.sum2_plane / dof, p.min_residual_sigma_m * p.min_residual_sigma_m);

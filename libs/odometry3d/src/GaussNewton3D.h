@@ -19,6 +19,7 @@ struct LinearSystem6 {
   std::size_t plane_pairs = 0;
   double sum2_plane = 0;  ///< squared point-to-plane residuals
   double sum2_point = 0;  ///< squared nearest-neighbour distances
+  double sum2_residual = 0;  ///< squared residuals: point-to-plane where a normal exists, else point-to-point
 };
 
 struct Step6 {
@@ -41,7 +42,8 @@ Step6 solveStep(const Matrix6d& H, const Vector6d& g, const Matrix6d& H_geom, do
 
 /// Point-to-plane (point-to-point where the target has no normal) system at T.
 LinearSystem6 icpSystem(const Eigen::Matrix3Xf& source, const Target3D& target, const Eigen::Isometry3d& T,
-                        double max_dist_m, const std::string& kernel, double kernel_scale_m);
+                        double max_dist_m, const std::string& kernel, double kernel_scale_m,
+                        double point_weight = 1.0);
 
 /// The prior residual minus(guess, T) with information Lambda (Jacobian ~ identity).
 void addPrior(LinearSystem6& sys, const Eigen::Isometry3d& guess, const Eigen::Isometry3d& T, const Matrix6d& Lambda);

@@ -16,11 +16,12 @@ struct Matcher3DParams {
   double convergence_translation_m = 1e-4;
   double convergence_rotation_rad = 1e-5;
   int min_correspondences = 50;
-  double min_overlap = 0.3;        ///< gate on the inlier fraction
+  double min_overlap = 0.5;        ///< gate on the inlier fraction (right: > 0.9, a wrong basin: ~0.4)
   double max_fitness_m = 0.3;      ///< gate on the inlier RMS distance
   double inlier_distance_m = 0.5;  ///< distance counted as "overlapping"
   double max_correction_m = 3.0;   ///< larger change from the guess = diverged
   double max_correction_deg = 30.0;
+  double point_to_point_weight = 0.1;  ///< weight of pairs whose target point has no normal
   double ndt_outlier_ratio = 0.55;  ///< Magnusson's p_outlier (PCL's default)
   int ndt_max_iterations = 15;      ///< NDT alone, or the coarse stage of hybrid
   double hybrid_rotation_window_deg = 5.0;  ///< the fine stage may turn this far from the coarse result
@@ -43,6 +44,8 @@ struct Matcher3DParams {
     v.field("inlier_distance_m", inlier_distance_m, "distance of an overlapping point", config::positive());
     v.field("max_correction_m", max_correction_m, "divergence bound on translation", config::positive());
     v.field("max_correction_deg", max_correction_deg, "divergence bound on rotation", config::positive());
+    v.field("point_to_point_weight", point_to_point_weight, "weight of pairs without a target normal",
+            config::between(0, 1));
     v.field("ndt_outlier_ratio", ndt_outlier_ratio, "NDT outlier ratio", config::between(0, 0.99));
     v.field("ndt_max_iterations", ndt_max_iterations, "NDT iterations", config::between(1, 1000));
     v.field("hybrid_rotation_window_deg", hybrid_rotation_window_deg, "fine stage rotation window", config::positive());

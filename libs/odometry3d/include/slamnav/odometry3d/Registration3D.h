@@ -38,7 +38,7 @@ struct Registration3DResult {
   Eigen::Isometry3d T_target_source = Eigen::Isometry3d::Identity();
   /// Point-to-plane Hessian at the optimum / residual variance, tangent (translation, rotation).
   Matrix6d information = Matrix6d::Zero();
-  double fitness_m = 0;  ///< RMS nearest-neighbour distance of the inliers
+  double fitness_m = 0;  ///< RMS residual of the inliers (point-to-plane where the target has a normal)
   double overlap = 0;    ///< fraction of source points with a target point within inlier_distance_m
   int iterations = 0;
   bool converged = false;   ///< the pose is usable (converged or max_iterations, every gate passed)

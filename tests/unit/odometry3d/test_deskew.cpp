@@ -1,0 +1,108 @@
+// Deskew undoes a known motion distortion: points sampled while the base moves
+// (constant twist, or IMU-like pose samples) come back to where they were at the stamp.
+#include <gtest/gtest.h>
+
+#include "SyntheticScene3.h"
+#include "slamnav/odometry3d/Deskew.h"
+#include "slamnav/odometry3d/Registration3D.h"
+#include "slamnav/odometry3d/VoxelFilter.h"
+
+using namespace slamnav::odometry3d;
+using namespace slamnav::odometry3d::test;
+
+namespace {
+/// The yard captured during a 0.1 s sweep ending at the stamp while the base
+/// moves by `motion`: point i is seen at t_i from pose motion.at(t_i).
+struct Distorted {
+  Cloud3 cloud;           ///< what the sensor reports (each point in the base frame at its own time)
+  Eigen::Matrix3Xf truth;  ///< the same points in the base frame at the stamp
+};
+Distorted capture(const SweepMotion& motion) {
+  const Cloud3 at_stamp = observe(yard(0.3f), pose(0, 0, 1.8, 0, 0, 0), 40.f);
+  Distorted d;
+  d.truth = at_stamp.xyz;
+  d.cloud = at_stamp;
+  const auto n = at_stamp.size();
+  d.cloud.time_s.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = -0.1 + 0.1 * double(i) / double(n);
+    d.cloud.time_s[i] = float(t);
+    d.cloud.xyz.col(Eigen::Index(i)) = (motion.at(t).inverse() * at_stamp.xyz.col(Eigen::Index(i)).cast<double>()).cast<float>();
+  }
+  return d;
+}
+double rmsError(const Eigen::Matrix3Xf& a, const Eigen::Matrix3Xf& b) {
+  return std::sqrt(double((a - b).colwise().squaredNorm().mean()));
+}
+}  // namespace
+
+TEST(Deskew, ConstantVelocityUndoesKnownDistortion) {
+  // 10 m/s forward and 90 deg/s yaw: a fast car in a turn.
+  const SweepMotion motion = SweepMotion::constantVelocity({10, 0.5, 0}, {0.02, 0, M_PI / 2});
+  const Distorted d = capture(motion);
+  const double before = rmsError(d.cloud.xyz, d.truth);
+  const Cloud3 fixed = deskew(d.cloud, motion);
+  const double after = rmsError(fixed.xyz, d.truth);
+  EXPECT_GT(before, 0.3);
+  EXPECT_LT(after, 1e-4);
+  for (float t : fixed.time_s) EXPECT_EQ(t, 0.f);
+}
+
+TEST(Deskew, PoseSamplesLikeAnImuUndoKnownDistortion) {
+  const SweepMotion truth = SweepMotion::constantVelocity({8, 0, 0}, {0, 0, 1.0});
+  // An IMU at 200 Hz over the sweep: poses every 5 ms.
+  std::vector<double> t;
+  std::vector<Eigen::Isometry3d> T;
+  for (int k = 0; k <= 20; ++k) {
+    t.push_back(-0.1 + 0.005 * k);
+    T.push_back(truth.at(t.back()));
+  }
+  const SweepMotion imu = SweepMotion::fromSamples(t, T);
+  const Distorted d = capture(truth);
+  const double before = rmsError(d.cloud.xyz, d.truth);
+  const double after = rmsError(deskew(d.cloud, imu).xyz, d.truth);
+  EXPECT_LT(after, 1e-4);
+  EXPECT_LT(after, 0.001 * before);
+}
+
+TEST(Deskew, DeskewedSweepRegistersBetter) {
+  const SweepMotion motion = SweepMotion::constantVelocity({10, 0, 0}, {0, 0, 0.8});
+  const Distorted d = capture(motion);
+  const Target3D target(observe(yard(0.15f, 0.5f), pose(0, 0, 1.8, 0, 0, 0), 40.f).xyz, Target3DParams{});
+  Matcher3DParams p;
+  const auto icp = makeRegistration3D(p);
+  const auto raw = evaluateAlignment3D(voxelDownsample(d.cloud, 0.4), target, Eigen::Isometry3d::Identity(), p);
+  const auto fixed = evaluateAlignment3D(voxelDownsample(deskew(d.cloud, motion), 0.4), target,
+                                         Eigen::Isometry3d::Identity(), p);
+  EXPECT_LT(fixed.fitness_m, 0.5 * raw.fitness_m);
+}
+
+TEST(Deskew, TypedFailures) {
+  Cloud3 c;
+  c.xyz = Eigen::Matrix3Xf::Zero(3, 4);
+  EXPECT_THROW(deskew(c, SweepMotion()), std::invalid_argument);  // no per-point time
+  EXPECT_THROW(SweepMotion::fromSamples({0.0, 0.0}, {Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()}),
+               std::invalid_argument);
+  EXPECT_THROW(SweepMotion::fromSamples({0.0}, {}), std::invalid_argument);
+}
+
+TEST(Deskew, ExpLogRoundTrip) {
+  Eigen::Matrix<double, 6, 1> xi;
+  xi << 1.0, -2.0, 0.5, 0.3, -0.2, 1.1;
+  const Eigen::Matrix<double, 6, 1> back = logSe3(expSe3(xi));
+  EXPECT_LT((back - xi).norm(), 1e-9);
+}
+
+TEST(Deskew, TimesByAzimuthSpanOneSweep) {
+  Cloud3 c;
+  c.xyz.resize(3, 360);
+  for (int i = 0; i < 360; ++i) {
+    const double a = -(i * M_PI / 180.0);  // clockwise, like a Velodyne
+    c.xyz.col(i) = Eigen::Vector3f(float(10 * std::cos(a)), float(10 * std::sin(a)), 0.f);
+  }
+  const Cloud3 t = assignTimesByAzimuth(c, 0.1, true);
+  ASSERT_EQ(t.time_s.size(), 360u);
+  EXPECT_NEAR(t.time_s.front(), -0.1, 1e-6);
+  EXPECT_NEAR(t.time_s[180], -0.05, 1e-4);
+  for (int i = 1; i < 360; ++i) EXPECT_GT(t.time_s[i], t.time_s[i - 1]);
+}

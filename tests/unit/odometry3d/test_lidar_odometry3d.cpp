@@ -1,0 +1,93 @@
+// Scan-to-local-map odometry on ray-cast VLP-16 sweeps: tracks a known
+// trajectory, keeps the prediction along a corridor, and its map stays bounded.
+#include <gtest/gtest.h>
+
+#include "SyntheticScene3.h"
+#include "slamnav/odometry3d/Deskew.h"
+#include "slamnav/odometry3d/LidarOdometry3D.h"
+#include "slamnav/odometry3d/Preprocess3D.h"
+
+using namespace slamnav::odometry3d;
+using namespace slamnav::odometry3d::test;
+
+namespace {
+Eigen::Isometry3d truthAt(int k) {
+  // 0.6 m per sweep (6 m/s) with a gentle left turn and a little roll/pitch wobble.
+  const double yaw = 0.8 * k;
+  return pose(-10 + 0.6 * k, -2 + 0.01 * k * k, 1.8, 0.5 * std::sin(0.3 * k), 0.4 * std::cos(0.2 * k), yaw);
+}
+}  // namespace
+
+TEST(LidarOdometry3D, TracksARayCastSequence) {
+  const BoxWorld world;
+  LidarOdometry3DParams p;
+  for (const char* method : {"icp", "hybrid"}) {
+    SCOPED_TRACE(method);
+    p.matcher.method = method;
+    LidarOdometry3D odo(p);
+    const Eigen::Isometry3d T0 = truthAt(0);
+    double worst = 0;
+    for (int k = 0; k < 30; ++k) {
+      Cloud3 c = preprocess(scanVlp16(world, truthAt(k), 0.01f), Preprocess3DParams{});
+      c.stamp_s = 0.1 * k;
+      const auto r = odo.update(c, odo.predictConstantVelocity(c.stamp_s), Matrix6d::Zero());
+      EXPECT_TRUE(r.converged) << k << " " << r.termination;
+      const Eigen::Isometry3d truth = T0.inverse() * truthAt(k);  // odom = the first pose
+      worst = std::max(worst, translationError(r.T_target_source, truth));
+      EXPECT_LT(rotationErrorDeg(r.T_target_source, truth), 0.5) << k;
+    }
+    EXPECT_LT(worst, 0.08);
+  }
+}
+
+TEST(LidarOdometry3D, CorridorKeepsThePredictionAlongTheAxis) {
+  const auto world = corridor(400.f, 0.15f);
+  LidarOdometry3DParams p;
+  LidarOdometry3D odo(p);
+  const Eigen::Isometry3d base = pose(0, 0, 1.5, 0, 0, 0);
+  for (int k = 0; k < 15; ++k) {
+    const Eigen::Isometry3d truth = pose(0.5 * k, 0.05 * std::sin(0.5 * k), 0, 0, 0, 1.0 * std::sin(0.3 * k));
+    // The wheels/IMU report 0.45 m per sweep (10% short) and drift 3 cm sideways.
+    const Eigen::Isometry3d predicted = pose(0.45 * k, 0.05 * std::sin(0.5 * k) + (k > 0 ? 0.03 : 0.0), 0, 0, 0, 1.0 * std::sin(0.3 * k));
+    Cloud3 c = observe(world, base * truth, 30.f, 0.005f, unsigned(k + 1));
+    c = preprocess(c, Preprocess3DParams{});
+    Matrix6d prior = Matrix6d::Zero();
+    prior.diagonal() << 100, 100, 100, 1000, 1000, 1000;  // 10 cm, 1.8 deg
+    // Sensor frame = base frame here: odom poses are sensor poses relative to `base`.
+    const auto r = odo.update(c, predicted, prior);
+    ASSERT_TRUE(r.converged) << k << " " << r.termination;
+    if (k == 0) continue;
+    EXPECT_TRUE(r.degenerate) << k;
+    EXPECT_NEAR(r.T_target_source.translation().x(), predicted.translation().x(), 0.02) << k;  // prior held
+    EXPECT_NEAR(r.T_target_source.translation().y(), truth.translation().y(), 0.02) << k;      // scan corrected
+  }
+}
+
+TEST(LidarOdometry3D, LocalMapStaysBounded) {
+  const auto world = corridor(2000.f, 0.3f);
+  LocalMap3DParams p;
+  p.radius_m = 30;
+  p.max_points = 20000;
+  LocalMap3D map(p);
+  std::vector<std::size_t> sizes;
+  for (int k = 0; k < 150; ++k) {
+    const Eigen::Isometry3d T = pose(-900 + 3.0 * k, 0, 1.5, 0, 0, 0);
+    map.update(observe(world, T, 40.f), T);
+    sizes.push_back(map.size());
+    ASSERT_LE(map.size(), p.max_points);
+    for (Eigen::Index i = 0; i < map.target().points().cols(); i += 97)
+      ASSERT_LT((map.target().points().col(i).cast<double>() - T.translation()).norm(), p.radius_m + 2.0);
+  }
+  // Flat: the second half of the run holds as many points as the first.
+  EXPECT_NEAR(double(sizes[149]), double(sizes[75]), 0.05 * double(sizes[75]));
+  // And the hard cap bites when the radius alone would allow more.
+  p.radius_m = 1000;
+  p.max_points = 5000;
+  LocalMap3D capped(p);
+  for (int k = 0; k < 30; ++k) {
+    const Eigen::Isometry3d T = pose(-900 + 3.0 * k, 0, 1.5, 0, 0, 0);
+    capped.update(observe(world, T, 40.f), T);
+    ASSERT_LE(capped.size(), 5000u);
+  }
+  EXPECT_GT(capped.size(), 4000u);
+}
