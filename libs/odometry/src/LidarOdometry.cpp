@@ -1,5 +1,6 @@
 #include "slamnav/odometry/LidarOdometry.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace slamnav::odometry {
@@ -11,6 +12,10 @@ KeyframeParams mapUpdateRule(const OdometryParams& p) {
   k.min_angle_deg = p.map_update_angle_deg;
   return k;
 }
+// Beyond the reach of a point: the likelihood field's 3 sigma plus a cell.
+constexpr double kRecoveryMarginM = 0.5;
+// A cropped recovery grid is reused while the prior stays this close to where it was built.
+constexpr double kRecoverySlackM = 2.0;
 common::Pose2 scaled(const common::Pose2& d, double s) { return {s * d.x, s * d.y, s * d.yaw}; }
 WideSearchParams recoveryWindow(const OdometryParams& p) {
   WideSearchParams w;
@@ -64,7 +69,20 @@ MatchResult LidarOdometry::registerScan(const Points2& points_base, const common
   if (params_.recovery_overlap <= 0 || (r.success() && r.overlap >= params_.recovery_overlap)) return r;
   // Poor fit: the prior may be outside the basin. Retry from the best pose of
   // a correlative search around it; keep whichever fits better.
-  if (!recovery_grid_) recovery_grid_ = std::make_unique<LikelihoodGrid>(recovery_.gridFor(map.points()));
+  // Only map points that a source point can reach from the search window
+  // score; the grid covers those (plus slack, so the next scans reuse it).
+  double reach_m = 0;
+  for (const auto& p : points_base) reach_m = std::max(reach_m, p.norm());
+  reach_m += std::sqrt(2.0) * params_.recovery_linear_window_m + kRecoveryMarginM;
+  const Eigen::Vector2d centre = prior.translation();
+  if (!recovery_grid_ || (centre - recovery_centre_).norm() + reach_m > recovery_reach_m_) {
+    recovery_centre_ = centre;
+    recovery_reach_m_ = reach_m + kRecoverySlackM;
+    Points2 near;
+    for (const auto& q : map.points())
+      if ((q - centre).squaredNorm() <= recovery_reach_m_ * recovery_reach_m_) near.push_back(q);
+    recovery_grid_ = std::make_unique<LikelihoodGrid>(recovery_.gridFor(near));
+  }
   const WideSearchResult s = recovery_.search(points_base, *recovery_grid_, prior);
   if (!s.found) return r;
   MatchResult retry = matcher_->match(points_base, map, s.T_target_source, pairing_m);

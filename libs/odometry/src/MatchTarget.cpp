@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cassert>
+#include <cmath>
 #include <nanoflann.hpp>
 
 namespace slamnav::odometry {
@@ -13,6 +14,22 @@ struct CloudAdaptor {
   double kdtree_get_pt(std::size_t i, std::size_t d) const { return (*pts)[i][int(d)]; }
   template <class B>
   bool kdtree_get_bbox(B&) const { return false; }
+};
+// Nearest point within a radius: the search starts with the radius as its
+// bound, so subtrees farther than it are never visited (a plain 1-NN result
+// set starts unbounded and explores far more when nothing is close).
+struct NearestWithin {
+  double worst;
+  std::size_t index = 0;
+  bool found = false;
+  explicit NearestWithin(double radius2) : worst(radius2) {}
+  std::size_t size() const { return found ? 1 : 0; }
+  bool full() const { return true; }
+  bool addPoint(double d2, std::size_t i) {
+    if (d2 < worst) worst = d2, index = i, found = true;
+    return true;
+  }
+  double worstDist() const { return worst; }
 };
 using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, CloudAdaptor>,
                                                    CloudAdaptor, 2, std::size_t>;
@@ -67,9 +84,12 @@ void MatchTarget::computeNormals(double normal_radius_m, int normal_neighbours, 
   const double r2 = normal_radius_m * normal_radius_m;
   for (std::size_t i = 0; i < points_.size(); ++i) {
     if (only_nan && !normals_[i].hasNaN()) continue;
-    const std::size_t found = tree_->index.knnSearch(points_[i].data(), k, idx.data(), d2.data());
-    std::size_t n = 0;
-    while (n < found && d2[n] <= r2) ++n;
+    // k nearest within the radius: the bound prunes the search from the start.
+    nanoflann::KNNResultSet<double, std::size_t> rs(k);
+    rs.init(idx.data(), d2.data());
+    d2[k - 1] = std::nextafter(r2, 1e300);
+    tree_->index.findNeighbors(rs, points_[i].data(), nanoflann::SearchParams(32, 0, true));
+    const std::size_t n = rs.size();
     normals_[i] = pcaNormal(points_, idx, n);
   }
 }
@@ -78,13 +98,11 @@ MatchTarget::~MatchTarget() = default;
 
 std::optional<Neighbour> MatchTarget::nearest(const Eigen::Vector2d& q, double max_distance_m) const {
   if (!tree_) return std::nullopt;
-  std::size_t i = 0;
-  double d2 = 0;
-  nanoflann::KNNResultSet<double, std::size_t> rs(1);
-  rs.init(&i, &d2);
+  // Just beyond the radius so that a point exactly at it still pairs.
+  NearestWithin rs(std::nextafter(max_distance_m * max_distance_m, 1e300));
   tree_->index.findNeighbors(rs, q.data(), nanoflann::SearchParams(32, 0, false));
-  if (rs.size() == 0 || d2 > max_distance_m * max_distance_m) return std::nullopt;
-  return Neighbour{i, d2};
+  if (!rs.found) return std::nullopt;
+  return Neighbour{rs.index, rs.worst};
 }
 
 const NdtGrid& MatchTarget::ndtGrid(double cell_m) const {

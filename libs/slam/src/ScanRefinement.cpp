@@ -7,12 +7,16 @@ namespace slamnav::slam {
 using common::Pose2;
 
 RefinementStats refineScanPoses(std::vector<Pose2>& T_map_scan, const std::vector<odometry::Points2>& scan_points,
-                                const std::vector<std::size_t>& scan_keyframe,
+                                const std::vector<std::size_t>& scan_keyframe, const std::vector<char>& is_keyframe,
                                 const std::vector<odometry::Points2>& kf_points, const std::vector<Pose2>& T_map_kf,
                                 SubmapCache& submaps, const odometry::ScanMatcher& matcher,
                                 const RefinementParams& p) {
   RefinementStats stats;
   for (std::size_t i = 0; i < T_map_scan.size(); ++i) {
+    if (i < is_keyframe.size() && is_keyframe[i]) {
+      ++stats.keyframes;
+      continue;
+    }
     const std::size_t k = scan_keyframe[i];
     const auto submap = submaps.get(kf_points, T_map_kf, k);
     const Pose2 guess = T_map_kf[k].inverse() * T_map_scan[i];

@@ -52,8 +52,9 @@ ScanOutcome Slam2D::addScan(const odometry::PolarScan& scan, const std::optional
       out.loops_accepted = closeLoops(k, scan.stamp_s);
   }
   if (config_.refinement.enabled) {
-    scan_points_.push_back(points);
+    scan_points_.push_back(out.keyframe ? Points2{} : points);  // a keyframe's points are in kf_points_
     scan_keyframe_.push_back(graph_.size() > 0 ? graph_.size() - 1 : 0);
+    scan_is_keyframe_.push_back(out.keyframe ? 1 : 0);
   }
   ++stats_.scans;
   return out;
@@ -130,7 +131,7 @@ void Slam2D::finish() {
     refined_ = assembler_.assemble(graph_.poses());
     std::vector<Pose2> poses;
     for (const auto& p : refined_) poses.push_back(p.pose);
-    const RefinementStats r = refineScanPoses(poses, scan_points_, scan_keyframe_, kf_points_, graph_.poses(),
+    const RefinementStats r = refineScanPoses(poses, scan_points_, scan_keyframe_, scan_is_keyframe_, kf_points_, graph_.poses(),
                                               submaps_, *loop_matcher_, config_.refinement);
     for (std::size_t i = 0; i < poses.size(); ++i) refined_[i].pose = poses[i];
     stats_.scans_refined = r.refined;

@@ -110,7 +110,9 @@ class LidarOdometry {
   AdaptiveThreshold threshold_;
   KeyframeSelector map_updates_;
   LocalMap local_map_;
-  mutable std::unique_ptr<LikelihoodGrid> recovery_grid_;  ///< of the current local map, lazily
+  mutable std::unique_ptr<LikelihoodGrid> recovery_grid_;  ///< of the current local map near the prior, lazily
+  mutable Eigen::Vector2d recovery_centre_ = Eigen::Vector2d::Zero();
+  mutable double recovery_reach_m_ = 0.0;  ///< the grid holds every map point within this of recovery_centre_
   common::Pose2 T_odom_base_;
   common::Pose2 last_delta_;  ///< previous frame-to-frame motion (constant-velocity model)
   double last_dt_s_ = 0.0;

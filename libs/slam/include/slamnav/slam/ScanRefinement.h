@@ -3,6 +3,8 @@
 // its interpolated pose, so neighbouring scans agree with the same map rather
 // than each inheriting front-end drift between keyframes. Gated: a scan keeps
 // its interpolated pose when the match is poor, degenerate or moves it too far.
+// Keyframe scans keep their solved graph pose: their submap contains their own
+// points, so the match would only pull them back towards themselves.
 #pragma once
 
 #include <vector>
@@ -36,13 +38,13 @@ struct RefinementParams {
 };
 
 struct RefinementStats {
-  std::size_t refined = 0, kept = 0;
+  std::size_t refined = 0, kept = 0, keyframes = 0;
 };
 
 /// `T_map_scan[i]` (interpolated) refined in place; `scan_keyframe[i]` is the keyframe
-/// whose submap scan i is matched against.
+/// whose submap scan i is matched against; scans with `is_keyframe[i]` are left as they are.
 RefinementStats refineScanPoses(std::vector<common::Pose2>& T_map_scan, const std::vector<odometry::Points2>& scan_points,
-                                const std::vector<std::size_t>& scan_keyframe,
+                                const std::vector<std::size_t>& scan_keyframe, const std::vector<char>& is_keyframe,
                                 const std::vector<odometry::Points2>& keyframe_points,
                                 const std::vector<common::Pose2>& T_map_kf, SubmapCache& submaps,
                                 const odometry::ScanMatcher& matcher, const RefinementParams& params);

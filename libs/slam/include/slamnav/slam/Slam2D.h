@@ -72,6 +72,7 @@ class Slam2D {
   std::vector<LoopRecord> loops_;
   std::vector<odometry::Points2> scan_points_;  ///< every scan, for the final refinement
   std::vector<std::size_t> scan_keyframe_;      ///< keyframe whose submap refines each scan
+  std::vector<char> scan_is_keyframe_;          ///< keyframe scans keep their graph pose
   std::vector<StampedPose2> refined_;           ///< set by finish() when refinement is on
   std::optional<common::Pose2> last_wheel_, last_pose_;
   double last_stamp_s_ = 0, path_m_ = 0;
