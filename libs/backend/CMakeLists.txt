@@ -17,3 +17,11 @@ if(SLAMNAV_CHOLMOD_INCLUDE_DIR AND SLAMNAV_CHOLMOD_LIBRARY)
 else()
   message(STATUS "backend: CHOLMOD not found, Eigen simplicial LDLT only")
 endif()
+
+# CAMD (SuiteSparse) orders the re-eliminated part of the incremental factor with
+# the newest variables last; without it Eigen's AMD followed by a stable partition.
+find_library(SLAMNAV_CAMD_LIBRARY camd)
+if(SLAMNAV_CHOLMOD_INCLUDE_DIR AND SLAMNAV_CAMD_LIBRARY)
+  target_link_libraries(slamnav_backend PRIVATE ${SLAMNAV_CAMD_LIBRARY})
+  target_compile_definitions(slamnav_backend PRIVATE SLAMNAV_HAVE_CAMD)
+endif()

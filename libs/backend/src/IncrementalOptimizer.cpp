@@ -1,39 +1,44 @@
-// Incremental updates: cached linearisations, partial re-linearisation,
-// exact placement of odometry leaves, Gauss–Newton steps on H Δ = −g.
+// Incremental updates: cached linearisations, partial re-linearisation, exact
+// placement of odometry leaves, and (factorization = partial) a Cholesky factor
+// kept between updates of which only the affected part is re-eliminated.
 #include "slamnav/backend/IncrementalOptimizer.h"
 
 #include <chrono>
 
-#include "slamnav/backend/Gauge.h"
+#include "IncrementalSystem.h"
 #include "slamnav/backend/Initialization.h"
 
 namespace slamnav::backend {
 
-struct IncrementalOptimizer::System {
-  Gauge gauge;
-  BlockHessian hessian;
-  std::unique_ptr<LinearSolver> solver;
-  bool factorized = false;
-  System(const PoseGraph& g, Gauge gauge_in, const std::string& solver_name, int max_dim)
-      : gauge(std::move(gauge_in)), hessian(g, gauge.held), solver(makeLinearSolver(solver_name, max_dim)) {
-    solver->analyze(hessian.matrix());
-  }
-};
-
 IncrementalOptimizer::IncrementalOptimizer(IncrementalParams params) : params_(std::move(params)) {}
 IncrementalOptimizer::~IncrementalOptimizer() = default;
+
+int IncrementalOptimizer::Components::find(int v) {
+  while (parent[v] != v) v = parent[v] = parent[parent[v]];
+  return v;
+}
 
 void IncrementalOptimizer::addVariable(const Variable& v) {
   graph_.addVariable(v);
   lin_.push_back(v);
   delta_.push_back(Eigen::VectorXd::Zero(v.dim()));
+  var_factors_.emplace_back();
+  const int index = static_cast<int>(lin_.size()) - 1;
+  components_.parent.push_back(index);
+  components_.gauge.push_back(-1);
+  components_.anchored.push_back(v.fixed ? 1 : 0);
+  is_candidate_.push_back(0);
+  mark_.push_back(0);
   system_.reset();
 }
 
 void IncrementalOptimizer::addFactor(std::shared_ptr<const Factor> f, std::shared_ptr<const RobustKernel> kernel) {
-  graph_.addFactor(std::move(f), std::move(kernel));
+  const std::size_t index = graph_.addFactor(std::move(f), std::move(kernel));
   cache_.emplace_back();
   weight_.push_back(1.0);
+  factor_chi2_.push_back(0.0);
+  fmark_.push_back(0);
+  for (int v : graph_.factorVariables(index)) var_factors_[v].push_back(static_cast<int>(index));
   system_.reset();
 }
 
@@ -44,12 +49,36 @@ void IncrementalOptimizer::linearizeFactor(std::size_t f) {
   weight_[f] = e.kernel ? e.kernel->evaluate(s).weight : 1.0;
 }
 
+void IncrementalOptimizer::setEstimate(int v, const Variable& x, Before& before) {
+  if (before.seen.size() < lin_.size()) before.seen.resize(lin_.size(), 0);
+  if (!before.seen[v]) {
+    before.seen[v] = 1;
+    before.vars.push_back(v);
+    before.values.push_back(graph_.variables()[v]);
+  }
+  graph_.setValue(v, x);
+}
+
+/// χ² of the factors of `vars` at the current estimates, and the running total.
+void IncrementalOptimizer::updateChi2(const std::vector<int>& vars) {
+  ++stamp_;
+  for (int v : vars)
+    for (int f : var_factors_[v]) {
+      if (fmark_[f] == stamp_) continue;
+      fmark_[f] = stamp_;
+      const double c = graph_.factors()[f].factor->chi2(graph_.refs(f, graph_.variables()));
+      chi2_sum_ += c - factor_chi2_[f];
+      factor_chi2_[f] = c;
+    }
+}
+
 /// New variables each attached by exactly one new relative factor to an old
 /// variable are placed by composition: the factor is then satisfied exactly
 /// and no other estimate changes. Returns false when a solve is needed.
-bool IncrementalOptimizer::placeLeaves() {
+bool IncrementalOptimizer::placeLeaves(Before& before) {
   const std::size_t nf = graph_.factors().size(), nv = graph_.variables().size();
   if (first_new_factor_ == nf) return first_new_var_ == nv;
+  if (chol_vars_ > first_new_var_) return false;  // already in the factor (marginalCovariance), keep its linearisation
   std::vector<int> attach(nv - first_new_var_, 0);
   for (std::size_t f = first_new_factor_; f < nf; ++f) {
     const auto& vars = graph_.factorVariables(f);
@@ -60,96 +89,67 @@ bool IncrementalOptimizer::placeLeaves() {
   }
   for (int n : attach)
     if (n != 1) return false;
-  std::vector<Variable> values = graph_.variables();
+  std::vector<std::pair<int, Variable>> placed;
   for (std::size_t f = first_new_factor_; f < nf; ++f) {
     const auto& vars = graph_.factorVariables(f);
     const bool a_known = vars[0] < static_cast<int>(first_new_var_);
     const int known = a_known ? vars[0] : vars[1], fresh = a_known ? vars[1] : vars[0];
-    auto placed = predictAcross(*graph_.factors()[f].factor, values[known], a_known, values[fresh]);
-    if (!placed) return false;
-    values[fresh] = *placed;
+    const Variable& base = known >= static_cast<int>(first_new_var_) ? placed.back().second : graph_.variables()[known];
+    auto p = predictAcross(*graph_.factors()[f].factor, base, a_known, graph_.variables()[fresh]);
+    if (!p) return false;
+    placed.push_back({fresh, *p});
   }
-  graph_.setValues(values);
-  for (std::size_t v = first_new_var_; v < nv; ++v) lin_[v] = values[v];
+  std::vector<int> vars;
+  for (const auto& [v, x] : placed) {
+    setEstimate(v, x, before);
+    lin_[v] = x;
+    vars.push_back(v);
+  }
   // The new factors are linearised at lin_ of the old variable, where their residual is not 0
   // when that variable has a pending Δ; they are (re)linearised with the next solve.
-  return true;
-}
-
-std::size_t IncrementalOptimizer::relinearize(bool all) {
-  std::vector<bool> moved(lin_.size(), all);
-  for (std::size_t v = 0; v < lin_.size(); ++v) {
-    if (!all && (delta_[v].size() == 0 || delta_[v].cwiseAbs().maxCoeff() <= params_.relinearize_threshold)) continue;
-    moved[v] = true;
-    lin_[v] = graph_.variables()[v];
-    delta_[v].setZero();
-  }
-  std::size_t count = 0;
-  for (std::size_t f = 0; f < graph_.factors().size(); ++f) {
-    bool redo = f >= first_new_factor_ || cache_[f].r.size() == 0;
-    for (int v : graph_.factorVariables(f)) redo = redo || moved[v];
-    if (!redo) continue;
-    linearizeFactor(f);
-    ++count;
-  }
-  return count;
-}
-
-bool IncrementalOptimizer::solveStep(UpdateResult& result) {
-  if (!system_) {
-    int max_dim = 0;
-    for (const auto& v : graph_.variables()) max_dim = std::max(max_dim, v.dim());
-    system_ = std::make_unique<System>(graph_, chooseGauge(graph_), params_.linear_solver, max_dim);
-  }
-  BlockHessian& H = system_->hessian;
-  H.setZero();
-  for (std::size_t f = 0; f < graph_.factors().size(); ++f)
-    H.add(f, cache_[f], graph_.factors()[f].factor->information(), weight_[f]);
-  system_->factorized = system_->solver->factorize(H.matrix());
-  if (!system_->factorized) return false;
-  const Eigen::VectorXd d = system_->solver->solve(Eigen::VectorXd(-H.gradient()));
-  if (!d.allFinite()) return false;
-  std::vector<Variable> values = graph_.variables();
-  for (std::size_t v = 0; v < values.size(); ++v) {
-    const int off = H.offset(static_cast<int>(v));
-    if (off < 0) continue;
-    delta_[v] = d.segment(off, values[v].dim());
-    Variable x = lin_[v];
-    x.retract(delta_[v].data());
-    values[v] = x;
-  }
-  graph_.setValues(values);
-  ++result.iterations;
+  updateChi2(vars);
   return true;
 }
 
 UpdateResult IncrementalOptimizer::update() {
   const auto t0 = std::chrono::steady_clock::now();
+  Before before;
+  const std::size_t old_vars = first_new_var_;
   UpdateResult result;
-  const std::vector<Variable> before = graph_.variables();
-  if (!placeLeaves()) {
+  if (params_.factorization == "full") {
+    result = updateFull(before);
+  } else if (!placeLeaves(before)) {
     result.solved = true;
     const bool all = params_.full_relinearize_every > 0 && (++solves_ % params_.full_relinearize_every) == 0;
-    result.relinearized = relinearize(all);
     for (int it = 0; it < params_.max_iterations_per_update; ++it) {
-      if (it > 0) {
-        const std::size_t n = relinearize(false);
-        if (n == 0) break;
-        result.relinearized += n;
-      }
-      if (!solveStep(result)) {
+      std::size_t count = 0;
+      const std::vector<int> changed = relinearizePartial(all && it == 0, count);
+      if (it > 0 && count == 0) break;
+      result.relinearized += count;
+      if (!refactor(changed, all && it == 0)) {
         result.failed = true;
-        graph_.setValues(before);
+        rebuild_ = true;
+        for (std::size_t i = 0; i < before.vars.size(); ++i) graph_.setValue(before.vars[i], before.values[i]);
+        for (int v : before.vars) {  // back to a consistent lin ⊞ Δ
+          lin_[v] = graph_.variables()[v];
+          delta_[v].setZero();
+        }
+        updateChi2(before.vars);
+        before.vars.clear();
         break;
       }
+      backSubstitute(before, result);
+      ++result.iterations;
     }
-    result.chi2 = graph_.chi2();
+    result.chi2 = chi2_sum_;
   }
+  for (std::size_t i = 0; i < before.vars.size(); ++i)
+    if (static_cast<std::size_t>(before.vars[i]) < old_vars &&
+        graph_.variables()[before.vars[i]].distance(before.values[i]) > params_.move_threshold)
+      result.moved.push_back(graph_.variables()[before.vars[i]].key);
+  for (std::size_t v = old_vars; v < graph_.variables().size(); ++v) result.moved.push_back(graph_.variables()[v].key);
   first_new_var_ = graph_.variables().size();
   first_new_factor_ = graph_.factors().size();
-  for (std::size_t v = 0; v < before.size(); ++v)
-    if (graph_.variables()[v].distance(before[v]) > params_.move_threshold) result.moved.push_back(before[v].key);
-  for (std::size_t v = before.size(); v < graph_.variables().size(); ++v) result.moved.push_back(graph_.variables()[v].key);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }
@@ -161,12 +161,33 @@ std::optional<MarginalCovariance> IncrementalOptimizer::marginalCovariance(const
     if (v < 0) throw GraphError("marginal covariance of unknown variable " + k.str());
     vars.push_back(v);
   }
-  if (!system_ || !system_->factorized) {
-    relinearize(false);
-    UpdateResult scratch;
-    if (!solveStep(scratch)) return std::nullopt;
+  if (params_.factorization == "full") {
+    if (!system_ || !system_->factorized) {
+      relinearize(false);
+      Before before;
+      UpdateResult scratch;
+      if (!solveStep(before, scratch)) return std::nullopt;
+      updateChi2(before.vars);
+    }
+    return covarianceFromFactorization(graph_, system_->hessian, *system_->solver, vars);
   }
-  return covarianceFromFactorization(graph_, system_->hessian, *system_->solver, vars);
+  if (rebuild_ || chol_vars_ < lin_.size() || chol_factors_ < cache_.size()) {
+    // Bring the new factors into the factor; the estimates follow at the next update().
+    std::size_t count = 0;
+    if (!refactor(relinearizePartial(false, count), false)) {
+      rebuild_ = true;
+      return std::nullopt;
+    }
+  }
+  MarginalCovariance out;
+  int total = 0;
+  for (int v : vars) {
+    out.keys.push_back(graph_.variables()[v].key);
+    out.offsets.push_back(total);
+    total += graph_.variables()[v].dim();
+  }
+  out.joint = chol_->covariance(vars);
+  return out;
 }
 
 }  // namespace slamnav::backend

@@ -93,6 +93,11 @@ void PoseGraph::setValues(const std::vector<Variable>& values) {
   variables_ = values;
 }
 
+void PoseGraph::setValue(int index, const Variable& value) {
+  assert(variables_.at(index).key == value.key && variables_[index].kind == value.kind);
+  variables_[index] = value;
+}
+
 void PoseGraph::setKernel(std::size_t factor, std::shared_ptr<const RobustKernel> kernel) {
   factors_.at(factor).kernel = std::move(kernel);
 }

@@ -1,10 +1,14 @@
 // Pose-graph benchmark: on each shared g2o file, in one run and single-threaded,
 // our optimiser (default ini/optimize.ini settings), Ceres 2.1 (same residuals,
 // LM + SPARSE_NORMAL_CHOLESKY from the file's guess, and from our chordal guess),
-// and MRPT's levmarq (2D, time-capped); then M3500 replayed edge by edge through
-// the incremental optimiser. Writes the <!-- backend --> section of docs/benchmarks.md.
+// and MRPT's levmarq (2D, time-capped); then M3500, Intel, City10000 and Sphere2500
+// replayed edge by edge through the incremental optimiser (partial and full
+// re-factorisation) and a periodic batch re-solve. Writes the <!-- backend -->
+// section of docs/benchmarks.md (BENCH_INCREMENTAL_ONLY=1: only its nested
+// <!-- backend-incremental --> part).
 //
-//   build-backend/bin/bench_backend [--mrpt-cap-s 120] [--out docs/benchmarks.md] [FILES...]
+//   build-backend/bin/bench_backend [--mrpt-cap-s 120] [--replay-cap-s 300] [--batch-every 100]
+//                                   [--out docs/benchmarks.md] [FILES...]
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -12,6 +16,7 @@
 #include <vector>
 
 #include "CeresReference.h"
+#include "IncrementalReplay.h"
 #include "MrptReference.h"
 #include "slamnav/backend/GraphFileIo.h"
 #include "slamnav/backend/IncrementalOptimizer.h"
@@ -63,35 +68,28 @@ Row runFile(const std::string& path, double mrpt_cap_s) {
   return row;
 }
 
-struct IncrementalRow {
-  std::size_t updates = 0, solves = 0;
-  double mean_ms = 0, max_ms = 0, total_s = 0, chi2 = 0, batch_chi2 = 0;
+struct ReplayRow {
+  std::string name;
+  double batch_chi2 = 0;
+  std::vector<bench::ReplayStats> contenders;
 };
 
-IncrementalRow replay(const std::string& path) {
+ReplayRow replayFile(const std::string& path, int batch_every, double cap_s) {
+  ReplayRow row;
+  row.name = path.substr(path.find_last_of('/') + 1);
   const backend::GraphFile file = backend::loadGraphFile(path);
-  const backend::PoseGraph& g = file.graph;
-  backend::IncrementalOptimizer opt;
-  IncrementalRow row;
-  std::size_t next = 0;
-  for (std::size_t f = 0; f < g.factors().size(); ++f) {
-    int top = 0;
-    for (int v : g.factorVariables(f)) top = std::max(top, v);
-    for (; next <= static_cast<std::size_t>(top); ++next) {
-      backend::Variable v = g.variables()[next];
-      v.fixed = v.fixed || next == 0;
-      opt.addVariable(v);
-    }
-    opt.addFactor(g.factors()[f].factor);
-    const backend::UpdateResult r = opt.update();
-    row.updates++;
-    row.solves += r.solved ? 1 : 0;
-    row.total_s += r.seconds;
-    row.max_ms = std::max(row.max_ms, 1e3 * r.seconds);
+  row.batch_chi2 = backend::solvePoseGraph(file.graph, backend::InitParams{}, backend::OptimizerParams{}).result.final_chi2;
+  for (const char* mode : {"partial", "full"}) {
+    std::fprintf(stderr, "%s: incremental replay, factorization=%s...\n", row.name.c_str(), mode);
+    row.contenders.push_back(bench::replayIncremental(file.graph, mode, cap_s));
+    const auto& c = row.contenders.back();
+    std::fprintf(stderr, "  mean %.3f ms, p95 %.3f, max %.1f, columns/solve %.1f, back-substituted/solve %.1f\n",
+                 c.mean_ms(), c.percentile_ms(0.95), c.max_ms(), c.eliminated / std::max<double>(1, c.solves),
+                 c.back_substituted / std::max<double>(1, c.solves));
+    if (std::getenv("BENCH_PARTIAL_ONLY")) break;
   }
-  row.mean_ms = 1e3 * row.total_s / static_cast<double>(row.updates);
-  row.chi2 = opt.chi2();
-  row.batch_chi2 = backend::solvePoseGraph(g, backend::InitParams{}, backend::OptimizerParams{}).result.final_chi2;
+  std::fprintf(stderr, "%s: batch LM every %d updates...\n", row.name.c_str(), batch_every);
+  row.contenders.push_back(bench::replayBatchEvery(file.graph, batch_every, cap_s));
   return row;
 }
 
@@ -101,7 +99,7 @@ std::string fmt(const char* f, double v) {
   return b;
 }
 
-std::string table(const std::vector<Row>& rows, const IncrementalRow& inc, double cap, const std::string& cmd) {
+std::string table(const std::vector<Row>& rows, double cap, const std::string& cmd) {
   std::ostringstream o;
   o << "## Pose-graph back end (libs/backend) vs Ceres 2.1 and MRPT levmarq\n\n"
     << "Reproduce: `" << cmd << "` (Release build, single thread: OMP_NUM_THREADS=1, Ceres num_threads=1).\n"
@@ -128,11 +126,47 @@ std::string table(const std::vector<Row>& rows, const IncrementalRow& inc, doubl
     else o << fmt("%.4f", r.mrpt_chi2) << " | " << fmt("%.3f", r.mrpt.seconds) << " | "
            << fmt("%.1f", r.mrpt.seconds / u.seconds) << "× |\n";
   }
-  o << "\nIncremental (m3500, replayed edge by edge, one update() per edge, default IncrementalParams): "
-    << inc.updates << " updates (" << inc.solves << " with a linear solve, the rest odometry leaves placed exactly), "
-    << "mean " << fmt("%.3f", inc.mean_ms) << " ms, max " << fmt("%.1f", inc.max_ms) << " ms, total "
-    << fmt("%.2f", inc.total_s) << " s; final χ² " << fmt("%.4f", inc.chi2) << " vs batch "
-    << fmt("%.4f", inc.batch_chi2) << " (" << fmt("%+.3f", 100.0 * (inc.chi2 / inc.batch_chi2 - 1.0)) << " %).\n";
+  return o.str();
+}
+
+std::string replayTable(const std::vector<ReplayRow>& rows, int batch_every, double cap_s, const std::string& cmd) {
+  std::ostringstream o;
+  o << "### Incremental mode: edge-by-edge replay\n\n"
+    << "Reproduce: `" << cmd << "` (this table only: `BENCH_INCREMENTAL_ONLY=1 " << cmd << "`). "
+    << "Each file's edges in the order a front end adds them (by their newest pose; City10000 lists all odometry "
+       "first), the poses added just before their first edge (the first one fixed), "
+       "one update per edge; times are wall time of add + update, single thread. 'partial' = default "
+       "IncrementalParams (the Cholesky factor is kept; only changed columns and their elimination-tree ancestors "
+       "are re-eliminated, CAMD-ordered with the newest variables last; wildfire back-substitution); 'full' = the "
+       "same with factorization=full (H rebuilt and the whole system re-factorised every solving update, the "
+       "previous behaviour); 'batch/" << batch_every << "' = leaves placed by composition and a batch LM re-solve "
+       "from the current estimate every " << batch_every << " updates and after the last. first/last 20 % = mean "
+       "over the first and the last fifth of the updates (does the cost grow with the graph?). χ² vs batch = final "
+       "χ² against the batch optimum of the whole file. Contenders stop after " << fmt("%.0f", cap_s)
+    << " s of updates ('stopped').\n\n"
+    << "| file | contender | updates | solves | mean ms | p50 ms | p95 ms | max ms | total s | first 20 % ms | "
+       "last 20 % ms | final χ² | χ² vs batch |\n"
+    << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const ReplayRow& r : rows)
+    for (const bench::ReplayStats& c : r.contenders) {
+      o << "| " << r.name << " | " << c.contender << " | " << c.updates << (c.finished ? "" : " (stopped)") << " | "
+        << c.solves << " | " << fmt("%.3f", c.mean_ms()) << " | " << fmt("%.3f", c.percentile_ms(0.5)) << " | "
+        << fmt("%.3f", c.percentile_ms(0.95)) << " | " << fmt("%.1f", c.max_ms()) << " | " << fmt("%.2f", c.total_s)
+        << " | " << fmt("%.3f", c.bucket_mean_ms(0, 0.2)) << " | " << fmt("%.3f", c.bucket_mean_ms(0.8, 1.0)) << " | ";
+      if (c.finished)
+        o << fmt("%.4f", c.chi2) << " | " << fmt("%+.4f", 100.0 * (c.chi2 / r.batch_chi2 - 1.0)) << " % |\n";
+      else
+        o << "— | — |\n";
+    }
+  o << "\nRatios (full / partial): ";
+  for (const ReplayRow& r : rows) {
+    const auto& p = r.contenders[0];
+    const auto& f = r.contenders[1];
+    o << r.name << " mean " << fmt("%.1f", f.mean_ms() / p.mean_ms()) << "×, p95 "
+      << fmt("%.1f", f.percentile_ms(0.95) / p.percentile_ms(0.95)) << "×, max " << fmt("%.1f", f.max_ms() / p.max_ms())
+      << "×" << (f.finished ? "" : " (full stopped early)") << "; ";
+  }
+  o << "\n";
   return o.str();
 }
 
@@ -140,7 +174,8 @@ std::string table(const std::vector<Row>& rows, const IncrementalRow& inc, doubl
 
 int main(int argc, char** argv) {
   setenv("OMP_NUM_THREADS", "1", 1);  // CHOLMOD/BLAS single-threaded for every solver
-  double cap = 120;
+  double cap = 120, replay_cap = 300;
+  int batch_every = 100;
   std::string out = std::string(SLAMNAV_SOURCE_DIR) + "/docs/benchmarks.md";
   std::vector<std::string> files;
   std::string cmd = "build-backend/bin/bench_backend";
@@ -148,6 +183,8 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--mrpt-cap-s" && i + 1 < argc) cap = std::atof(argv[++i]);
     else if (a == "--out" && i + 1 < argc) out = argv[++i];
+    else if (a == "--replay-cap-s" && i + 1 < argc) replay_cap = std::atof(argv[++i]);
+    else if (a == "--batch-every" && i + 1 < argc) batch_every = std::atoi(argv[++i]);
     else files.push_back(a);
     if (a.rfind("--", 0) == 0) cmd += " " + a + " " + argv[i];
   }
@@ -158,7 +195,8 @@ int main(int argc, char** argv) {
   else
     for (const auto& f : files) cmd += " " + f;
   std::vector<Row> rows;
-  if (std::getenv("BENCH_INCREMENTAL_ONLY")) files.clear();
+  const bool incremental_only = std::getenv("BENCH_INCREMENTAL_ONLY") != nullptr;
+  if (incremental_only) files.clear();
   for (const auto& f : files) {
     rows.push_back(runFile(f, cap));
     const Row& r = rows.back();
@@ -167,10 +205,18 @@ int main(int argc, char** argv) {
                  r.ceres_chi2, r.ceres.iterations, r.ceres.seconds, r.mrpt.termination.c_str(), r.mrpt_chi2,
                  r.mrpt.seconds);
   }
-  std::fprintf(stderr, "incremental replay of m3500...\n");
-  const IncrementalRow inc = replay(dir + "m3500_2D.g2o.gz");
-  const std::string text = table(rows, inc, cap, cmd);
-  std::fputs(text.c_str(), stdout);
-  common::replaceMarkedSection(out, "backend", text);
+  std::vector<ReplayRow> replays;
+  for (const char* f : {"m3500_2D", "intel", "city10000", "sphere2500"})
+    replays.push_back(replayFile(dir + f + ".g2o.gz", batch_every, replay_cap));
+  const std::string inc = replayTable(replays, batch_every, replay_cap, cmd);
+  if (incremental_only) {
+    std::fputs(inc.c_str(), stdout);
+    common::replaceMarkedSection(out, "backend-incremental", inc);
+  } else {
+    const std::string text = table(rows, cap, cmd) + "\n<!-- BEGIN backend-incremental -->\n" + inc +
+                             "<!-- END backend-incremental -->\n";
+    std::fputs(text.c_str(), stdout);
+    common::replaceMarkedSection(out, "backend", text);
+  }
   return 0;
 }

@@ -1,5 +1,5 @@
 // Incremental mode: leaves placed without solves, moved sets, agreement with
-// batch on a real graph replayed edge by edge, marginals.
+// batch (SE2 and SE3) and with full re-factorisation, marginals, bad input.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,10 +7,182 @@
 #include "TestGraphs.h"
 #include "slamnav/backend/GraphFileIo.h"
 #include "slamnav/backend/IncrementalOptimizer.h"
+#include "slamnav/backend/Marginals.h"
 #include "slamnav/backend/PoseGraphSolver.h"
+#include "slamnav/config/Loader.h"
 
 namespace slamnav::backend {
 namespace {
+
+/// Edges in the order a front end produces them (by their newest variable), one update each.
+std::vector<std::size_t> onlineOrder(const PoseGraph& g) {
+  std::vector<std::pair<int, std::size_t>> order;
+  for (std::size_t f = 0; f < g.factors().size(); ++f) {
+    const auto& vars = g.factorVariables(f);
+    order.push_back({*std::max_element(vars.begin(), vars.end()), f});
+  }
+  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::size_t> out;
+  for (const auto& o : order) out.push_back(o.second);
+  return out;
+}
+
+/// Replays `g` into `opt`; `check` is called after every update.
+template <class Check>
+void replay(const PoseGraph& g, IncrementalOptimizer& opt, Check check) {
+  int next = 0;
+  for (std::size_t f : onlineOrder(g)) {
+    const auto& vars = g.factorVariables(f);
+    for (; next <= *std::max_element(vars.begin(), vars.end()); ++next) opt.addVariable(g.variables()[next]);
+    opt.addFactor(g.factors()[f].factor, g.factors()[f].kernel);
+    check(opt.update());
+  }
+}
+
+/// A planar loop with noisy measurements and chords (a non-zero optimum).
+PoseGraph noisyLoops2(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n01;
+  const auto gt = testing::circle2(n, 6.0);
+  PoseGraph g;
+  for (int i = 0; i < n; ++i) g.addVariable(Variable::makeSe2(Key(i), gt[i].x(), gt[i].y(), gt[i].z(), i == 0));
+  const Eigen::Matrix3d info = Eigen::Vector3d(100, 100, 400).asDiagonal();
+  auto edge = [&](int i, int j, FactorRole role) {
+    const Eigen::Vector3d noise(0.05 * n01(rng), 0.05 * n01(rng), 0.02 * n01(rng));
+    g.addFactor(std::make_shared<RelativePoseFactor2>(Key(i), Key(j), testing::between2(gt[i], gt[j]) + noise, info, role));
+  };
+  for (int i = 1; i < n; ++i) {
+    edge(i - 1, i, FactorRole::Odometry);
+    if (i % 5 == 0) edge(i - 4, i, FactorRole::LoopClosure);
+    if (i % 11 == 0) edge(std::uniform_int_distribution<int>(0, i - 6)(rng), i, FactorRole::LoopClosure);
+  }
+  edge(n - 1, 0, FactorRole::LoopClosure);
+  return g;
+}
+
+/// Converges at every update: the incremental estimate is then the batch optimum of the graph so far.
+IncrementalParams exactParams() {
+  IncrementalParams p;
+  p.relinearize_threshold = 1e-9;
+  p.max_iterations_per_update = 30;
+  p.wildfire_threshold = 0;
+  p.full_relinearize_every = 0;
+  return p;
+}
+
+double maxDistance(const PoseGraph& a, const std::vector<Variable>& b) {
+  double d = 0;
+  for (std::size_t v = 0; v < b.size(); ++v) d = std::max(d, a.variables()[v].distance(b[v]));
+  return d;
+}
+
+TEST(Incremental, EqualsBatchOnRandomPlanarGraphsWithLoops) {
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const PoseGraph g = noisyLoops2(60, seed);
+    IncrementalOptimizer opt(exactParams());
+    replay(g, opt, [](const UpdateResult& r) { ASSERT_FALSE(r.failed); });
+    const OptimizeResult batch = optimize(g, OptimizerParams{});
+    EXPECT_GT(batch.final_chi2, 1.0);
+    EXPECT_NEAR(opt.chi2(), batch.final_chi2, 1e-7 * batch.final_chi2) << "seed " << seed;
+    EXPECT_LT(maxDistance(opt.graph(), batch.values), 1e-5) << "seed " << seed;  // batch LM's own tolerance
+  }
+}
+
+TEST(Incremental, EqualsBatchOnA3dGraphWithLoops) {
+  std::vector<testing::Pose3> truth;
+  const PoseGraph g = testing::helixGraph3(40, 0.05, &truth);
+  IncrementalOptimizer opt(exactParams());
+  replay(g, opt, [](const UpdateResult& r) { ASSERT_FALSE(r.failed); });
+  const OptimizeResult batch = optimize(g, OptimizerParams{});
+  EXPECT_LT(opt.chi2(), 1e-10);  // exact measurements: the optimum is the truth
+  EXPECT_LT(maxDistance(opt.graph(), batch.values), 1e-6);
+  for (std::size_t i = 0; i < truth.size(); ++i)
+    EXPECT_LT((opt.graph().variables()[i].t - truth[i].t).norm(), 1e-6) << i;
+}
+
+TEST(Incremental, PartialFactorisationStaysEqualToFullRefactorisationAcrossLoopClosures) {
+  // The first 400 poses of Intel with their loop closures: after every update the kept-and-updated
+  // factor gives the same estimate as re-factorising everything (same linearisation decisions).
+  const GraphFile file = loadGraphFile(std::string(SLAMNAV_SHARED_DATASETS) + "/posegraph/intel.g2o.gz");
+  PoseGraph prefix;
+  for (int v = 0; v < 400; ++v) {
+    Variable x = file.graph.variables()[v];
+    x.fixed = v == 0;
+    prefix.addVariable(x);
+  }
+  for (std::size_t f = 0; f < file.graph.factors().size(); ++f) {
+    const auto& vars = file.graph.factorVariables(f);
+    if (*std::max_element(vars.begin(), vars.end()) < 400) prefix.addFactor(file.graph.factors()[f].factor);
+  }
+  IncrementalParams partial;
+  partial.wildfire_threshold = 0;
+  IncrementalParams full = partial;
+  full.factorization = "full";
+  IncrementalOptimizer a(partial), b(full);
+  std::vector<UpdateResult> rb;
+  replay(prefix, b, [&](const UpdateResult& r) { rb.push_back(r); });
+  std::size_t k = 0, solves = 0;
+  double worst = 0;
+  replay(prefix, a, [&](const UpdateResult& r) {
+    ASSERT_EQ(r.solved, rb[k].solved) << "update " << k;
+    solves += r.solved ? 1 : 0;
+    ++k;
+  });
+  worst = maxDistance(a.graph(), b.graph().variables());
+  EXPECT_GT(solves, 30u);
+  EXPECT_LT(worst, 1e-7);
+  EXPECT_NEAR(a.chi2(), b.chi2(), 1e-8 * b.chi2());
+}
+
+TEST(Incremental, LocalLoopMovesOnlyItsNeighbourhoodAndABigLoopMovesTheLoop) {
+  IncrementalOptimizer opt;
+  const Eigen::Matrix3d info = Eigen::Vector3d(100, 100, 400).asDiagonal();
+  opt.addVariable(Variable::makeSe2(Key(0), 0, 0, 0, true));
+  opt.update();
+  auto corridor = [&](int from, int to) {  // a straight corridor with a small yaw drift in the odometry
+    for (int i = from; i < to; ++i) {
+      opt.addVariable(Variable::makeSe2(Key(i), 0, 0, 0));
+      opt.addFactor(std::make_shared<RelativePoseFactor2>(Key(i - 1), Key(i), Eigen::Vector3d(1, 0, 0.002), info,
+                                                          FactorRole::Odometry));
+      ASSERT_FALSE(opt.update().solved);
+    }
+  };
+  auto localLoop = [&](int i, int j) {  // pose j seen again from pose i slightly off the odometry chain
+    opt.addFactor(std::make_shared<RelativePoseFactor2>(Key(i), Key(j), Eigen::Vector3d(j - i, 0.05, 0.0), info,
+                                                        FactorRole::LoopClosure));
+    return opt.update();
+  };
+  corridor(1, 90);
+  ASSERT_TRUE(localLoop(84, 89).solved);  // the first solve builds the factor
+  corridor(90, 100);
+  const UpdateResult local = localLoop(94, 99);
+  ASSERT_TRUE(local.solved);
+  auto moved = [](const UpdateResult& r, int k) { return std::count(r.moved.begin(), r.moved.end(), Key(k)) > 0; };
+  EXPECT_TRUE(moved(local, 97));
+  EXPECT_FALSE(moved(local, 10));
+  EXPECT_FALSE(moved(local, 50));
+  EXPECT_LT(local.eliminated, 30u);  // only the top of the elimination tree was re-eliminated
+  EXPECT_LT(local.back_substituted, 50u);
+  // Big loop: the end of the corridor is the start (a ring), every pose moves.
+  opt.addFactor(std::make_shared<RelativePoseFactor2>(Key(99), Key(0), Eigen::Vector3d(1, 0, 0), info,
+                                                      FactorRole::LoopClosure));
+  const UpdateResult big = opt.update();
+  EXPECT_GE(big.back_substituted, 90u);  // few columns change (the anchor is held) but Δ changes everywhere
+  ASSERT_TRUE(big.solved);
+  EXPECT_GE(big.moved.size(), 90u);
+  EXPECT_FALSE(moved(big, 0));  // the anchor never moves
+}
+
+TEST(Incremental, MarginalCovarianceEqualsBatchAtTheOptimum) {
+  const PoseGraph g = noisyLoops2(40, 5);
+  IncrementalOptimizer opt(exactParams());
+  replay(g, opt, [](const UpdateResult&) {});
+  const auto inc = opt.marginalCovariance({Key(7), Key(33)});
+  const auto batch = marginalCovariance(opt.graph(), {Key(7), Key(33)});
+  ASSERT_TRUE(inc && batch);
+  EXPECT_LT((inc->joint - batch->joint).norm(), 1e-6 * batch->joint.norm());
+  EXPECT_GT(inc->block(1).trace(), inc->block(0).trace());  // farther round the loop from the anchor
+}
 
 TEST(Incremental, OdometryLeavesArePlacedWithoutASolveAndOnlyTheyMove) {
   IncrementalOptimizer opt;
@@ -99,6 +271,18 @@ TEST(Incremental, BadFactorIsRejectedAndTheOptimiserStaysUsable) {
                                                       Eigen::Matrix3d::Identity(), FactorRole::Odometry));
   EXPECT_FALSE(opt.update().failed);
   EXPECT_NEAR(opt.variable(Key(1)).se2.x(), 1.0, 1e-12);
+}
+
+TEST(Incremental, IncrementalKeysAreReadStrictly) {
+  auto load = [](const std::string& text) {
+    config::Loader l(config::IniFile::fromString(text, "t.ini"));
+    return l.load<IncrementalParams>("incremental");
+  };
+  const IncrementalParams p = load("[incremental]\nfactorization = full\nwildfire_threshold = 0.001\n");
+  EXPECT_EQ(p.factorization, "full");
+  EXPECT_DOUBLE_EQ(p.wildfire_threshold, 0.001);
+  EXPECT_THROW(load("[incremental]\nfactorization = bayes_tree\n"), common::ConfigError);
+  EXPECT_THROW(load("[incremental]\nwildfire_threshold = -1\n"), common::ConfigError);
 }
 
 }  // namespace

@@ -1,13 +1,18 @@
-// Online pose-graph optimisation for SLAM front ends, after iSAM2's ideas
-// (Kaess et al., IJRR 2012; seed 000 §2.4) on a sparse Cholesky back end:
+// Online pose-graph optimisation for SLAM front ends, after iSAM2
+// (Kaess et al., IJRR 2012; seed 000 §2.4):
 //  - each factor keeps its linearisation at its variables' linearisation
 //    points; an update re-linearises only factors of variables whose delta
 //    exceeds relinearize_threshold (plus new factors), and all of them every
-//    full_relinearize_every updates;
+//    full_relinearize_every solving updates;
 //  - a new pose hanging off the graph by a single relative factor (plain
 //    odometry) is placed exactly by composition, without a solve (O(1));
 //  - otherwise one Gauss–Newton step of the linearised system (H Δ = −g) per
-//    iteration, at most max_iterations_per_update;
+//    iteration, at most max_iterations_per_update. With factorization=partial
+//    the Cholesky factor is kept between updates and only the columns of the
+//    changed variables and their elimination-tree ancestors are re-eliminated
+//    (IncrementalCholesky); back-substitution stops where Δ changes by less
+//    than wildfire_threshold. factorization=full re-factorises the whole
+//    system each solving update (the previous behaviour, kept for comparison);
 //  - the result says which poses moved more than move_threshold.
 //
 //   IncrementalOptimizer opt;
@@ -21,6 +26,7 @@
 #include <optional>
 #include <vector>
 
+#include "slamnav/backend/IncrementalCholesky.h"
 #include "slamnav/backend/Marginals.h"
 #include "slamnav/backend/Optimizer.h"
 #include "slamnav/backend/PoseGraph.h"
@@ -33,7 +39,9 @@ struct IncrementalParams {
   int full_relinearize_every = 50;       ///< solve-updates between full re-linearisations (0: never)
   int max_iterations_per_update = 1;     ///< Gauss–Newton steps per update (iSAM2 takes one)
   double move_threshold = 1e-4;          ///< a pose "moved" when it changed by more (m or rad)
-  std::string linear_solver = "auto";
+  std::string linear_solver = "auto";   ///< factorization=full only
+  std::string factorization = "partial"; ///< partial: re-eliminate only what changed; full: everything each solve
+  double wildfire_threshold = 1e-4;      ///< back-substitution stops below this change of Δ (m or rad); 0: exact
 
   template <class V>
   void visit(V& v) {
@@ -45,7 +53,14 @@ struct IncrementalParams {
             config::atLeast(1));
     v.field("move_threshold", move_threshold, "report a pose as moved above this change (m/rad)",
             config::positive());
-    v.field("linear_solver", linear_solver, "auto, eigen_ldlt or cholmod", config::Choices{linearSolverNames()});
+    v.field("linear_solver", linear_solver, "auto, eigen_ldlt or cholmod (factorization = full)",
+            config::Choices{linearSolverNames()});
+    v.field("factorization", factorization,
+            "partial: keep the Cholesky factor and re-eliminate only the changed part; full: refactorise everything",
+            config::Choices{{"partial", "full"}});
+    v.field("wildfire_threshold", wildfire_threshold,
+            "back-substitution skips subtrees whose solution changes less than this (m/rad), 0 = exact",
+            config::nonNegative());
   }
   void validate() const {}
 };
@@ -57,6 +72,8 @@ struct UpdateResult {
   std::size_t relinearized = 0; ///< factors re-linearised in this update
   double chi2 = 0;              ///< Σ rᵀΩr at the new estimate (only computed when solved)
   double seconds = 0;
+  std::size_t eliminated = 0;   ///< block columns re-eliminated (factorization = partial)
+  std::size_t back_substituted = 0;  ///< variables whose Δ was recomputed (factorization = partial)
   bool failed = false;          ///< the linear system was singular; estimates unchanged
 };
 
@@ -79,10 +96,31 @@ class IncrementalOptimizer {
 
  private:
   struct System;
-  bool placeLeaves();
+  struct Components {  ///< union–find over variables: which component is anchored, which variable holds its gauge
+    std::vector<int> parent, gauge;
+    std::vector<char> anchored;
+    int find(int v);
+  };
+  struct Before {  ///< values before this update of the variables it changed
+    std::vector<int> vars;
+    std::vector<Variable> values;
+    std::vector<char> seen;
+  };
+  bool placeLeaves(Before& before);
+  void setEstimate(int v, const Variable& x, Before& before);
+  void updateChi2(const std::vector<int>& vars);
+  // factorization = partial
+  std::vector<int> relinearizePartial(bool all, std::size_t& count);
+  bool refactor(const std::vector<int>& changed, bool all);
+  bool mergeNewComponents();
+  void rebuildCholesky();
+  void assembleColumn(int j, ColumnAccumulator& acc) const;
+  void backSubstitute(Before& before, UpdateResult& result);
+  // factorization = full (the previous behaviour)
+  UpdateResult updateFull(Before& before);
   std::size_t relinearize(bool all);
+  bool solveStep(Before& before, UpdateResult& result);
   void linearizeFactor(std::size_t f);
-  bool solveStep(UpdateResult& result);
 
   IncrementalParams params_;
   PoseGraph graph_;                   ///< structure + current estimates (lin ⊞ Δ)
@@ -90,9 +128,22 @@ class IncrementalOptimizer {
   std::vector<Eigen::VectorXd> delta_;
   std::vector<Linearization> cache_;  ///< per factor, at lin_
   std::vector<double> weight_;        ///< per factor IRLS weight, at lin_
-  std::size_t first_new_var_ = 0, first_new_factor_ = 0;
+  std::vector<double> factor_chi2_;   ///< per factor, at the current estimates
+  double chi2_sum_ = 0;
+  std::vector<std::vector<int>> var_factors_;
+  std::size_t first_new_var_ = 0, first_new_factor_ = 0;  ///< added since the last update()
   int solves_ = 0;
-  std::unique_ptr<System> system_;    ///< Hessian + factorisation, rebuilt on structural change
+  std::unique_ptr<System> system_;    ///< full: Hessian + factorisation, rebuilt on structural change
+  // partial
+  std::unique_ptr<IncrementalCholesky> chol_;
+  std::size_t chol_vars_ = 0, chol_factors_ = 0;  ///< variables / factors already in chol_
+  bool rebuild_ = true;
+  Components components_;
+  std::vector<int> candidates_;        ///< variables whose Δ changed since they were last re-linearised
+  std::vector<char> is_candidate_;
+  std::vector<int> mark_;              ///< scratch stamps per variable / factor
+  std::vector<int> fmark_;
+  int stamp_ = 0;
 };
 
 }  // namespace slamnav::backend

@@ -46,6 +46,8 @@ class PoseGraph {
   const std::vector<FactorEntry>& factors() const { return factors_; }
   /// Replace all values (same keys, same order), e.g. with an optimiser's result.
   void setValues(const std::vector<Variable>& values);
+  /// Replace the value of variable `index` (same key and kind).
+  void setValue(int index, const Variable& value);
   void setKernel(std::size_t factor, std::shared_ptr<const RobustKernel> kernel);
   void setFixed(Key k, bool fixed);
 
