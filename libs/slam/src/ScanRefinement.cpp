@@ -1,5 +1,6 @@
 #include "slamnav/slam/ScanRefinement.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace slamnav::slam {
@@ -17,7 +18,10 @@ RefinementStats refineScanPoses(std::vector<Pose2>& T_map_scan, const std::vecto
       ++stats.keyframes;
       continue;
     }
-    const std::size_t k = scan_keyframe[i];
+    // The nearest keyframe on the stride: within stride/2 of the scan's own, whose
+    // points its submap (half width >= stride/2) still contains.
+    const std::size_t own = scan_keyframe[i], stride = std::max<std::size_t>(1, p.submap_stride);
+    const std::size_t k = std::min(((own + stride / 2) / stride) * stride, T_map_kf.size() - 1);
     const auto submap = submaps.get(kf_points, T_map_kf, k);
     const Pose2 guess = T_map_kf[k].inverse() * T_map_scan[i];
     const odometry::MatchResult m = matcher.match(scan_points[i], *submap->target, guess, p.max_correspondence_m);

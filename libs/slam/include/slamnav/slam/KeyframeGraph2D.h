@@ -20,8 +20,10 @@ namespace slamnav::slam {
 struct GraphParams {
   double odom_sigma_xy_m = 0.05;          ///< per keyframe edge, plus ...
   double odom_sigma_xy_per_m = 0.02;      ///< ... this much per metre travelled
-  double odom_sigma_yaw_deg = 1.0;
-  double odom_sigma_yaw_per_m_deg = 0.5;
+  /// The scan-to-map front end turns far more precisely than 1 deg per keyframe;
+  /// looser yaw let loop closures bend whole corridors (ACES, Seattle: ATE -8..-12 %).
+  double odom_sigma_yaw_deg = 0.1;
+  double odom_sigma_yaw_per_m_deg = 0.2;
   std::string odom_kernel = "none";
   double odom_kernel_width = 3.0;
   std::string loop_kernel = "huber";        ///< robust kernel of loop-closure edges

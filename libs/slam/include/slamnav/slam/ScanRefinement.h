@@ -7,6 +7,7 @@
 // points, so the match would only pull them back towards themselves.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "slamnav/common/Pose2.h"
@@ -24,6 +25,10 @@ struct RefinementParams {
   double min_overlap = 0.6;
   double max_fitness_m = 0.08;
   double max_correspondence_m = 0.3;
+  /// Scans are matched against the submap of the nearest keyframe whose index is a
+  /// multiple of this: a submap spans many keyframes, so neighbours can share one
+  /// instead of each keyframe building its own (1 = the scan's own keyframe).
+  std::uint32_t submap_stride = 3;
 
   template <class V>
   void visit(V& v) {
@@ -33,6 +38,9 @@ struct RefinementParams {
     v.field("min_overlap", min_overlap, "accept: inlier fraction at least", config::between(0, 1));
     v.field("max_fitness_m", max_fitness_m, "accept: inlier RMS at most", config::positive());
     v.field("max_correspondence_m", max_correspondence_m, "pairing distance", config::positive());
+    v.field("submap_stride", submap_stride,
+            "match against the submap of the nearest keyframe whose index is a multiple of this (fewer submaps)",
+            config::between(1, 1000));
   }
   void validate() const {}
 };
