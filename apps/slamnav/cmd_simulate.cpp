@@ -19,9 +19,11 @@ int runSimulate(const Args& raw) {
   const Args args = raw.parse({"scenario", "out", "gt"}, {});
   const std::string scenario = args.required("scenario"), out = args.required("out");
   const sim3d::Scenario3D s = sim3d::loadScenario3D(scenario);
-  const auto parent = std::filesystem::path(out).parent_path();
-  if (!parent.empty()) common::ensureDirectory(parent.string());
   const auto outputs = sim3d::defaultOutputs(out, args.option("gt").value_or(""));
+  for (const auto& f : {outputs.rawlog, outputs.gt_tum}) {
+    const auto parent = std::filesystem::path(f).parent_path();
+    if (!parent.empty()) common::ensureDirectory(parent.string());
+  }
   common::installStopHandler();
   const sim3d::SimulationReport r = sim3d::simulate(s, outputs, &std::cerr);
   std::printf("%s: %.1f s simulated (%.0f m path) in %.1f s wall (%.1fx real time)%s\n", s.name.c_str(), r.simulated_s,

@@ -6,4 +6,4 @@ slamnav_add_library(sim3d
           src/ImuSimulator.cpp src/Geodetic.cpp src/GpsSimulator.cpp src/OdometrySimulator.cpp src/Scenario3D.cpp
           src/Observations.cpp src/Simulation.cpp
   PUBLIC_DEPS slamnav::common slamnav::config slamnav::imu Eigen3::Eigen
-  PRIVATE_DEPS slamnav::io mrpt::obs mrpt::hwdrivers mrpt::poses)
+  PRIVATE_DEPS slamnav::io mrpt::obs mrpt::hwdrivers mrpt::poses Threads::Threads)

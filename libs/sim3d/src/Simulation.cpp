@@ -65,7 +65,7 @@ SimulationReport simulate(const Scenario3D& s, const SimulationOutputs& out, std
   rep.path_length_m = traj.length();
   io::RawlogWriter writer(out.rawlog);
   std::ostringstream gt, gt_imu;
-  common::Progress bar("simulate " + s.name, windows * period, "s", progress);
+  common::Progress bar("simulate " + s.name, windows * period, "records", progress);
 
   // 2. One lidar period at a time: everything stamped in [n T, (n+1) T), sorted.
   for (std::size_t n = 0; n < windows && !common::stopRequested(); ++n) {

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
+#include <random>
 
 namespace slamnav::sim3d {
 
@@ -55,15 +57,25 @@ Vlp16Sweep Vlp16Simulator::sweep(std::size_t n, const World& world, const Trajec
   const double period_us = 1e6 / p_.rate_hz;
   const auto k0 = std::size_t(std::ceil(n * period_us / kPacketPeriod_us - 1e-9));
   const auto k1 = std::size_t(std::ceil((n + 1) * period_us / kPacketPeriod_us - 1e-9));
-  std::mt19937_64 rng(seed_ * 0x9E3779B97F4A7C15ull + n);  // per sweep: sweeps are independent
   Vlp16Sweep out;
   out.stamp_s = k0 * kPacketPeriod_us * 1e-6;
-  for (std::size_t k = k0; k < k1; ++k) out.packets.push_back(packet(k, world, traj, epoch_s, rng, out.returns));
+  out.packets.resize(k1 - k0);
+  // Packets are independent (each has its own noise stream): two halves in parallel.
+  auto run = [&](std::size_t a, std::size_t b) {
+    std::size_t returns = 0;
+    for (std::size_t k = a; k < b; ++k) out.packets[k - k0] = packet(k, world, traj, epoch_s, returns);
+    return returns;
+  };
+  const std::size_t mid = k0 + (k1 - k0) / 2;
+  auto second = std::async(std::launch::async, run, mid, k1);
+  out.returns = run(k0, mid);
+  out.returns += second.get();
   return out;
 }
 
 Vlp16Packet Vlp16Simulator::packet(std::size_t k, const World& world, const Trajectory& traj, double epoch_s,
-                                   std::mt19937_64& rng, std::size_t& returns) const {
+                                   std::size_t& returns) const {
+  std::mt19937_64 rng(seed_ * 0x9E3779B97F4A7C15ull + k);  // per packet: independent of threading
   std::normal_distribution<double> noise(0.0, p_.range_noise_m);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   const double t_pkt_us = k * kPacketPeriod_us;

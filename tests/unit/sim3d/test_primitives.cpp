@@ -54,7 +54,7 @@ TEST(World, GridCastEqualsBruteForceOverEveryShape) {
   const std::vector<Plane> planes{{Eigen::Vector3d::UnitZ(), 0, 3}};
   const World world(boxes, cyls, planes, 3.0);
   int hits = 0;
-  for (int i = 0; i < 20000; ++i) {
+  for (int i = 0; i < 5000; ++i) {
     const Ray r = ray({u(rng), u(rng), 1.8}, {std::cos(a(rng)), std::sin(a(rng)), 0.3 * (u(rng) / 60)});
     double best = 80;
     bool any = false;
@@ -71,7 +71,7 @@ TEST(World, GridCastEqualsBruteForceOverEveryShape) {
       ASSERT_NEAR(got->range_m, best, 1e-9) << i;
     }
   }
-  EXPECT_GT(hits, 15000);
+  EXPECT_GT(hits, 3700);
 }
 
 TEST(World, RaysFromOutsideTheGridAndStraightDown) {

@@ -11,7 +11,6 @@
 
 #include <array>
 #include <cstdint>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -75,7 +74,7 @@ class Vlp16Simulator {
 
  private:
   Vlp16Packet packet(std::size_t k, const World& world, const Trajectory& traj, double epoch_s,
-                     std::mt19937_64& rng, std::size_t& returns) const;
+                     std::size_t& returns) const;
 
   LidarParams p_;
   Eigen::Isometry3d T_base_lidar_;
