@@ -41,7 +41,9 @@ ControlResult DwaController::computeCommand(const ControlInput& in) {
   const CollisionChecker checker(in.costmap, footprint_, in.T_map_base, in.scan_points_base, dwa_.scan_margin_m);
 
   r.best_cost = std::numeric_limits<double>::infinity();
-  for (const Velocity2& v : sampleWindow(dynamicWindow(in.current, dwa_), dwa_)) {
+  DwaParams limits = dwa_;
+  if (in.max_v_mps > 0) limits.max_v_mps = std::max(limits.min_v_mps + 1e-3, std::min(limits.max_v_mps, in.max_v_mps));
+  for (const Velocity2& v : sampleWindow(dynamicWindow(in.current, limits), limits)) {
     Trajectory t = rollout(in.T_map_base, v, dwa_.sim_time_s, dwa_.sim_dt_s);
     ++r.evaluated;
     if (checker.firstCollision(t) >= 0) continue;

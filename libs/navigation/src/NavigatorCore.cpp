@@ -210,8 +210,10 @@ NavOutput NavigatorCore::follow(const NavInput& in) {
     recoveries_in_row_ = 0;
   const planning::Costmap local =
       layer_.apply(planning::extractWindow(static_, in.T_map_base.translation(), nav.local_window_m), in.stamp_s);
-  const control::ControlResult r = dwa_.computeCommand(
-      {in.T_map_base, in.velocity, path_, local, in.obstacles_base, goal_field_.empty() ? nullptr : &goal_field_});
+  const double a = nav.approach_decel_mps2;
+  const double v_cap = a > 0 ? std::sqrt(2 * a * std::max(0.0, d - 0.5 * goal.tolerance_m)) + 0.05 : 0.0;
+  const control::ControlResult r = dwa_.computeCommand({in.T_map_base, in.velocity, path_, local, in.obstacles_base,
+                                                        goal_field_.empty() ? nullptr : &goal_field_, v_cap});
   no_legal_cycles_ = r.status == control::ControlStatus::Ok ? 0 : no_legal_cycles_ + 1;
   if (no_legal_cycles_ >= nav.max_no_legal_cycles) return startRecovery(in, "no legal trajectory");
   if (oscillation_.update(in.stamp_s, r.cmd, in.T_map_base)) return startRecovery(in, "oscillating");

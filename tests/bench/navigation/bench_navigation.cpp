@@ -118,8 +118,12 @@ std::string table(const std::vector<std::string>& rows, const std::vector<std::s
                   const std::vector<TimeRatio>& time_ratios, int trials) {
   std::ostringstream o;
   o << "## Navigation: scenario suite in the 2D simulator\n\n"
-    << "Reproduce: `cd build && bin/bench_navigation` (all `scenarios/*.ini`, 3 trials, ~2 min; per run `run.rawlog`, "
-       "`path.png`, `metrics.json`, `effective.ini` in `build/bench-navigation-out/<scenario>/<navigator>/`).\n"
+    << "Reproduce: `cd build && bin/bench_navigation` (all 2D `scenarios/*.ini`, 3 trials; per run `run.rawlog`, "
+       "`path.png`, `metrics.json`, `effective.ini` in `build/bench-navigation-out/<scenario>/<navigator>/`). "
+       "slamnav runs with the shipped `ini/navigate.ini`; with `pose_source = localization` every navigator gets "
+       "its pose from our localizer (`[localizer]` of the same file). The intel_* scenarios run on a map made by "
+       "`slamnav map` (`maps/INTEL_SLAMNAV.md`); in intel_kidnapped the optimal length is from the start, so the "
+       "ratio includes the detour the kidnapping forces.\n"
     << "Peer: MRPT 2.5.8 `CReactiveNavigationSystem` with MRPT's own `reactive2d_config.ini` (holonomic method "
        "CHolonomicFullEval, its default), robot limits from the scenario, footprint given to MRPT as a polygon "
        "(its diff-drive PTGs ignore a circular radius) grown by a 3 cm margin; `+ PlannerSimple2D`: MRPT's "

@@ -10,7 +10,8 @@ TEST(NavigatorConfig, ShippedConfigLoadsStrictly) {
   const auto c = navigation::loadNavigatorConfig(l);
   const navigation::NavigatorConfig d;
   EXPECT_EQ(c.navigator.local_window_m, d.navigator.local_window_m);
-  EXPECT_EQ(c.dwa.sim_time_s, d.dwa.sim_time_s);
+  EXPECT_EQ(c.dwa.sim_time_s, 2.0);  // shipped 2 s, component default 3 s (see the ini)
+  EXPECT_EQ(c.localizer.lost_after_scans, d.localizer.lost_after_scans);
   EXPECT_EQ(c.critics.critics, d.critics.critics);
 }
 

@@ -28,6 +28,7 @@ struct ControlInput {
   const planning::Costmap& costmap;                 ///< map frame, dynamic layer applied
   const std::vector<Eigen::Vector2d>& scan_points_base;  ///< raw obstacle points now
   const planning::GridDistanceField* goal_field = nullptr;  ///< travel distance to the goal (optional)
+  double max_v_mps = 0;  ///< > 0: speed cap of this cycle below DwaParams::max_v_mps (approaching a goal)
 };
 
 enum class ControlStatus { Ok, NoLegalTrajectory, EmptyPath };

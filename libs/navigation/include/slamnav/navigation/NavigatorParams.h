@@ -42,6 +42,9 @@ struct NavigatorParams {
   double recovery_reset_m = 1.0;        ///< travel after a recovery that resets the count
   double time_limit_s = 0.0;            ///< whole-request budget (0 = none)
   int scan_bins = 360;                  ///< bearing bins of the pseudo-scan built from obstacle points
+  /// Approaching a goal the speed is capped at sqrt(2 a d) (d: distance left),
+  /// so the robot can stop (and turn) there; 0 = no cap.
+  double approach_decel_mps2 = 0.5;
   double replan_jump_m = 0.5;           ///< a pose jump this large between cycles (relocalization) replans
   bool use_robot_limits = true;         ///< take DWA/recovery limits from the robot model
 
@@ -68,6 +71,8 @@ struct NavigatorParams {
     v.field("time_limit_s", time_limit_s, "budget of one request, 0 = none", config::nonNegative());
     v.field("scan_bins", scan_bins, "bearing bins of the pseudo-scan fed to the dynamic layer",
             config::between(8, 100000));
+    v.field("approach_decel_mps2", approach_decel_mps2, "deceleration the speed cap near a goal allows, 0 = none",
+            config::nonNegative());
     v.field("replan_jump_m", replan_jump_m, "pose jump between cycles that replans (relocalization)",
             config::positive());
     v.field("use_robot_limits", use_robot_limits, "take velocity/acceleration limits from the robot model");
