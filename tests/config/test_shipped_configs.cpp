@@ -11,6 +11,7 @@
 #include "slamnav/config/Loader.h"
 #include "slamnav/eval/EvalParams.h"
 #include "slamnav/io/IngestParams.h"
+#include "slamnav/live/LiveConfig.h"
 #include "slamnav/navigation/NavigatorParams.h"
 #include "slamnav/sim/Scenario.h"
 #include "slamnav/sim3d/Scenario3D.h"
@@ -39,6 +40,11 @@ const std::map<std::string, LoadFn>& loaders() {
       {"optimize.ini",
        [](config::Loader& l) { backend::loadOptimizeConfig(l); }},
       {"navigate.ini", [](config::Loader& l) { navigation::loadNavigatorConfig(l); }},
+      // slamnav live: drivers built and their keys checked, no hardware needed (what --dry-run does).
+      {"live-replay.ini", [](config::Loader& l) { live::loadLiveConfig(l); }},
+      {"live-rplidar-odom.ini", [](config::Loader& l) { live::loadLiveConfig(l); }},
+      {"live-hokuyo-xsens.ini", [](config::Loader& l) { live::loadLiveConfig(l); }},
+      {"live-vlp16-xsens-gps.ini", [](config::Loader& l) { live::loadLiveConfig(l); }},
   };
   return m;
 }

@@ -81,6 +81,11 @@ struct MeasurementStream::Impl {
     source = format == "carmen" ? openCarmenSource(p, ip.carmen) : openRawlogSource(p);
     report.format = format;
   }
+  Impl(std::unique_ptr<RecordSource> s, const IngestParams& ip, const std::string& name)
+      : path(name), params(ip), source(std::move(s)), buffer(ip.input.reorder_window_s) {
+    report.file = name;
+    report.format = source->formatName();
+  }
 
   SensorState& sensor(const std::string& label) {
     auto it = sensors.find(label);
@@ -138,16 +143,21 @@ struct MeasurementStream::Impl {
     return true;
   }
 
-  bool readMore() {
-    if (source_done) return false;
+  enum class Read { Some, Nothing, Done };
+
+  bool readMore() { return readRecord() != Read::Done; }
+
+  /// Nothing: the record was empty (a live source's timeout, or a record without measurements).
+  Read readRecord() {
+    if (source_done) return Read::Done;
     try {
       auto record = source->read(report);
       if (!record) {
         stop("end of file", true);
-        return false;
+        return Read::Done;
       }
       for (auto& sm : *record) intake(std::move(sm));
-      return true;
+      return record->empty() ? Read::Nothing : Read::Some;
     } catch (const common::Error& e) {
       pending_error = std::current_exception();
       stop(e.what(), false);
@@ -155,7 +165,7 @@ struct MeasurementStream::Impl {
       pending_error = std::make_exception_ptr(common::InputError(path, report.records, e.what()));
       stop(e.what(), false);
     }
-    return false;
+    return Read::Done;
   }
 
   void stop(const std::string& reason, bool complete) {
@@ -192,16 +202,19 @@ struct MeasurementStream::Impl {
     while (!imu_history.empty() && imu_history.front().stamp_s < m.stamp_s - horizon) imu_history.pop_front();
   }
 
-  std::optional<Measurement> popNext() {
+  /// wait = false: give up (nullopt, not the end) when a read brings nothing.
+  std::optional<Measurement> popNext(bool wait = true) {
     for (;;) {
       if (auto m = buffer.popReady()) return m;
-      if (!readMore()) break;
+      const Read r = readRecord();
+      if (r == Read::Done) break;
+      if (r == Read::Nothing && !wait) return std::nullopt;
     }
     return buffer.popOldest();
   }
 
-  std::optional<Measurement> next() {
-    while (auto m = popNext()) {
+  std::optional<Measurement> next(bool wait = true) {
+    while (auto m = popNext(wait)) {
       LabelStats& stats = report.labelStats(m->label, m->kind);
       if (applyVerdict(sensor(m->label).checker.checkOrder(m->stamp_s, m->record), *m, stats))
         return deliver(std::move(*m));
@@ -239,7 +252,15 @@ MeasurementStream::~MeasurementStream() = default;
 MeasurementStream::MeasurementStream(MeasurementStream&&) noexcept = default;
 MeasurementStream& MeasurementStream::operator=(MeasurementStream&&) noexcept = default;
 
+MeasurementStream::MeasurementStream(std::unique_ptr<RecordSource> source, const IngestParams& params,
+                                     const std::string& name)
+    : impl_(std::make_unique<Impl>(std::move(source), params, name)) {}
+
 std::optional<Measurement> MeasurementStream::next() { return impl_->next(); }
+std::optional<Measurement> MeasurementStream::poll() { return impl_->next(false); }
+bool MeasurementStream::ended() const {
+  return impl_->source_done && impl_->buffer.empty() && !impl_->pending_error;
+}
 ImuBracket MeasurementStream::imuBracket(double stamp_s) { return impl_->imuBracket(stamp_s); }
 const StreamReport& MeasurementStream::report() const { return impl_->report; }
 double MeasurementStream::fractionRead() const {

@@ -15,6 +15,8 @@
 
 namespace slamnav::io {
 
+class RecordSource;
+
 /// The IMU samples around a stamp, each within the tolerance (or absent).
 struct ImuBracket {
   std::optional<Measurement> before;  ///< last IMU sample at or before the stamp
@@ -26,6 +28,9 @@ class MeasurementStream {
  public:
   /// Opens `path`; throws InputError naming it when missing or unreadable.
   MeasurementStream(const std::string& path, const IngestParams& params);
+  /// Runs over any source (e.g. live sensors); `name` stands for the file in
+  /// the report and in errors.
+  MeasurementStream(std::unique_ptr<RecordSource> source, const IngestParams& params, const std::string& name);
   ~MeasurementStream();
   MeasurementStream(MeasurementStream&&) noexcept;
   MeasurementStream& operator=(MeasurementStream&&) noexcept;
@@ -34,6 +39,14 @@ class MeasurementStream {
   /// corrupt record it first delivers everything read before it, then throws
   /// TruncatedInputError (rawlog) or InputError (malformed CARMEN line).
   std::optional<Measurement> next();
+
+  /// Like next(), but returns nullopt as soon as the source had nothing within
+  /// its own timeout (a live source), with nothing due; ended() tells the end.
+  /// A measurement leaves once the source's newest stamp is reorder_window_s
+  /// past it: that window is the latency added by time ordering.
+  std::optional<Measurement> poll();
+  /// The source ended and everything was delivered (poll() gives no more).
+  bool ended() const;
 
   /// The IMU samples bracketing `stamp_s` within [input] imu_tolerance_s, from
   /// the ones already delivered and those still held (reads ahead as needed).

@@ -1,0 +1,52 @@
+#include "slamnav/live/SimBase.h"
+
+namespace slamnav::live {
+
+namespace {
+sim::OdometryNoiseParams noNoise() {
+  sim::OdometryNoiseParams n;
+  n.xy_std_per_m = n.yaw_std_deg_per_m = n.yaw_std_per_rad = 0;
+  return n;
+}
+}  // namespace
+
+SimBase::SimBase(const sim::DiffDriveLimits& limits, const common::Pose2& start) : robot_(limits, noNoise(), start) {}
+
+void SimBase::setVelocity(double v, double w) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  robot_.command(v, w);
+}
+
+void SimBase::stop(bool emergency) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  robot_.command(0, 0);
+  if (emergency) robot_.halt();  // brakes at once instead of decelerating
+  ++stops_;
+  if (emergency) ++emergency_stops_;
+}
+
+BaseOdometry SimBase::odometry() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return {robot_.T_odom_base(), robot_.v(), robot_.w(), now_s_};
+}
+
+void SimBase::advance(double dt, double now_s) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  robot_.step(dt);
+  now_s_ = now_s;
+}
+
+int SimBase::stops() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return stops_;
+}
+int SimBase::emergencyStops() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return emergency_stops_;
+}
+double SimBase::commandedV() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return robot_.commandedV();
+}
+
+}  // namespace slamnav::live

@@ -1,0 +1,2 @@
+slamnav_add_test(integration_live SOURCES test_live_command.cpp
+  DEPS slamnav::io slamnav::common mrpt::obs LABELS integration)
