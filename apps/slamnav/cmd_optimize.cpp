@@ -8,6 +8,7 @@
 #include "slamnav/backend/PoseGraphSolver.h"
 #include "slamnav/backend/RobustParams.h"
 #include "slamnav/common/AtomicFile.h"
+#include "slamnav/common/Json.h"
 #include "slamnav/backend/OptimizeConfig.h"
 #include "slamnav/config/Loader.h"
 
@@ -17,12 +18,6 @@ using namespace slamnav;
 std::string directoryOf(const std::string& path) {
   const auto slash = path.find_last_of('/');
   return slash == std::string::npos ? "." : path.substr(0, slash);
-}
-
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
-  return out + "\"";
 }
 
 void printReport(const backend::GraphFile& file, const backend::SolveReport& rep, bool json) {
@@ -36,14 +31,21 @@ void printReport(const backend::GraphFile& file, const backend::SolveReport& rep
                 backend::terminationName(r.termination), r.seconds, rep.init_seconds, r.linear_solver.c_str());
     return;
   }
-  std::printf(
-      "{\"vertices\": %zu, \"edges\": %zu, \"chained\": %zu, \"file_chi2\": %.17g, \"initialization\": %s, "
-      "\"initial_chi2\": %.17g, \"final_chi2\": %.17g, \"iterations\": %d, \"termination\": %s, "
-      "\"converged\": %s, \"seconds\": %.6f, \"linear_solver\": %s, \"warnings\": %zu}\n",
-      nv, ne, file.chained, rep.file_chi2, quoted(rep.initialization).c_str(), r.initial_chi2, r.final_chi2,
-      r.iterations, quoted(backend::terminationName(r.termination)).c_str(),
-      backend::converged(r.termination) ? "true" : "false", r.seconds, quoted(r.linear_solver).c_str(),
-      file.warnings.size() + r.warnings.size());
+  common::Json j = common::Json::object();
+  j["vertices"] = nv;
+  j["edges"] = ne;
+  j["chained"] = file.chained;
+  j["file_chi2"] = rep.file_chi2;
+  j["initialization"] = rep.initialization;
+  j["initial_chi2"] = r.initial_chi2;
+  j["final_chi2"] = r.final_chi2;
+  j["iterations"] = r.iterations;
+  j["termination"] = backend::terminationName(r.termination);
+  j["converged"] = backend::converged(r.termination);
+  j["seconds"] = r.seconds;
+  j["linear_solver"] = r.linear_solver;
+  j["warnings"] = file.warnings.size() + r.warnings.size();
+  std::printf("%s\n", j.dump().c_str());
 }
 
 int runOptimize(const app::Args& raw) {
