@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "slamnav/backend/RobustKernel.h"
 #include "slamnav/odometry3d/Deskew.h"
@@ -17,6 +19,7 @@ using odometry3d::Cloud3;
 
 namespace {
 constexpr std::size_t kMaxWarnings = 50;
+constexpr double kVelocityWindowS = 0.3;
 
 KeyframeGraph3DParams graphParams(const Lio3DConfig& c) {
   KeyframeGraph3DParams g;
@@ -55,12 +58,15 @@ std::optional<std::string> Lio3D::addImu(const imu::ImuSample& s) {
   if (!cfg_.lio.use_imu) return std::nullopt;
   auto problem = imu_.add(s);
   if (problem) warn(*problem);
+  drain(false);
   return problem;
 }
 
-void Lio3D::addGnss(double stamp_s, const Eigen::Vector3d& enu, const Eigen::Vector3d& sigma_m) {
+void Lio3D::addGnss(double stamp_s, const Eigen::Vector3d& enu, const Eigen::Vector3d& sigma_m,
+                    const Eigen::Vector3d& lever_base) {
   if (!cfg_.lio.use_gnss) return;
   ++stats_.gnss_fixes;
+  lever_ = lever_base;
   fixes_.push_back({stamp_s, enu, sigma_m});
   while (fixes_.size() > 2 && fixes_[1].stamp_s < stamp_s - 5.0) fixes_.pop_front();
   processGnss();
@@ -114,11 +120,35 @@ Matrix6d Lio3D::odometryInformation(const Matrix6d& info) const {
   return clampInformation(info * cfg_.lio.odometry_information_scale, 1.0, cfg_.lio.max_odometry_information);
 }
 
-SweepResult Lio3D::addSweep(const Cloud3& sweep) {
+void Lio3D::addSweep(const Cloud3& sweep) {
+  pending_.push_back(sweep);
+  drain(false);
+}
+
+void Lio3D::drain(bool all) {
+  // A sweep is stamped at its first point: the IMU samples during it arrive after it (time order),
+  // so it waits until they are in, the next sweep arrived (the IMU is silent) or the end.
+  while (!pending_.empty()) {
+    const Cloud3& c = pending_.front();
+    const double end = c.stamp_s + (c.hasTime() ? *std::max_element(c.time_s.begin(), c.time_s.end()) : 0.0);
+    const bool imu_in = !cfg_.lio.use_imu || (!imu_.empty() && imu_.lastStamp() >= end);
+    if (!(all || imu_in || pending_.size() > 1)) break;
+    const Cloud3 sweep = std::move(pending_.front());
+    pending_.pop_front();
+    processSweep(sweep);
+  }
+}
+
+SweepResult Lio3D::processSweep(const Cloud3& sweep) {
   const auto t_start = std::chrono::steady_clock::now();
-  if (!initialized_) initialize(sweep.stamp_s);
   ++stats_.sweeps;
   const double stamp = sweep.stamp_s;
+  if (!first_sweep_s_) first_sweep_s_ = stamp;
+  // Static initialisation once the IMU has init_static_s of samples (the first keyframe waits for it,
+  // so the map frame is gravity-aligned); without IMU data for that long, start level.
+  if (!initialized_ && (!cfg_.lio.use_imu || stamp - *first_sweep_s_ >= cfg_.lio.init_static_s + 1.0 ||
+                        (!imu_.empty() && stamp - imu_.firstStamp() >= cfg_.lio.init_static_s)))
+    initialize(stamp);
 
   // Deskew (IMU rotation + velocity, or constant velocity).
   Cloud3 deskewed = sweep;
@@ -143,15 +173,27 @@ SweepResult Lio3D::addSweep(const Cloud3& sweep) {
   const bool first = !prev_stamp_s_;
   const bool registered = r.converged || first;
   if (!registered) ++stats_.registration_failures;
+  ++stats_.terminations[r.termination];
+  if (std::getenv("LIO3D_DEBUG") && stats_.sweeps < 40)
+    std::fprintf(stderr, "sweep %zu: %s fit %.3f ov %.2f it %d n %zu map %zu pair %.2f pred %.2f %.2f est %.2f %.2f\n",
+                 stats_.sweeps, r.termination.c_str(), r.fitness_m, r.overlap, r.iterations, cloud.size(),
+                 odo_.localMapSize(), odo_.pairingDistance(), pred.translation().x(), pred.translation().y(),
+                 r.T_target_source.translation().x(), r.T_target_source.translation().y());
   if (r.degenerate) ++stats_.degenerate;
   const Eigen::Isometry3d T = r.T_target_source;
   if (registered && !first) last_information_ = r.information;
 
-  if (prev_stamp_s_ && stamp > *prev_stamp_s_) {
-    const double dt = stamp - *prev_stamp_s_;
-    const Eigen::Isometry3d d = prev_T_odom_base_.inverse() * T;
-    v_odom_ = (T.translation() - prev_T_odom_base_.translation()) / dt;
-    w_base_ = Eigen::AngleAxisd(d.linear()).angle() / dt * Eigen::AngleAxisd(d.linear()).axis();
+  // Velocity over a window of sweeps: a per-sweep difference carries the registration jitter into
+  // the next deskew, which feeds it back (an oscillation that grows).
+  history_.push_back({stamp, T});
+  while (history_.size() > 2 && history_.back().first - history_[1].first >= kVelocityWindowS) history_.pop_front();
+  if (history_.size() >= 2 && history_.back().first > history_.front().first) {
+    const auto& [t0, T0] = history_.front();
+    const double dt = stamp - t0;
+    const Eigen::Isometry3d d = T0.inverse() * T;
+    v_odom_ = (T.translation() - T0.translation()) / dt;
+    const Eigen::AngleAxisd aa(d.linear());
+    w_base_ = aa.angle() / dt * aa.axis();
   }
   prev_stamp_s_ = stamp;
   prev_T_odom_base_ = T;
@@ -159,13 +201,22 @@ SweepResult Lio3D::addSweep(const Cloud3& sweep) {
 
   SweepResult out;
   out.registered = registered;
-  if (selector_.decide(stamp, T, v_odom_.norm())) {
-    addKeyframe(cloud, T, stamp);
-    out.keyframe = true;
+  if (!initialized_) {  // before the first keyframe: tied to it once it exists
+    before_first_kf_.push_back({stamp, T});
+    out.T_map_base = T;
+  } else {
+    if (selector_.decide(stamp, T, v_odom_.norm())) {
+      addKeyframe(cloud, T, stamp);
+      out.keyframe = true;
+    }
+    const std::size_t kf = kf_T_odom_.size() - 1;
+    if (kf == 0 && !before_first_kf_.empty()) {
+      for (const auto& [t, Tb] : before_first_kf_) sweeps_.push_back({t, 0, kf_T_odom_[0].inverse() * Tb});
+      before_first_kf_.clear();
+    }
+    sweeps_.push_back({stamp, kf, kf_T_odom_[kf].inverse() * T});
+    out.T_map_base = graph_->pose(kf) * sweeps_.back().T_kf_base;
   }
-  const std::size_t kf = kf_T_odom_.size() - 1;
-  sweeps_.push_back({stamp, kf, kf_T_odom_[kf].inverse() * T});
-  out.T_map_base = graph_->pose(kf) * sweeps_.back().T_kf_base;
   out.local_map_points = odo_.localMapSize();
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   stats_.sweep_seconds_sum += out.seconds;
@@ -221,7 +272,7 @@ void Lio3D::processGnss() {
     if (t - last_gnss_factor_s_ < cfg_.gnss.min_interval_s) continue;
     const double u = b->stamp_s > a->stamp_s ? (t - a->stamp_s) / (b->stamp_s - a->stamp_s) : 0.0;
     Fix f{t, (1 - u) * a->enu + u * b->enu, a->sigma.cwiseMax(b->sigma)};
-    const Eigen::Vector3d lever(cfg_.gnss.lever_x_m, cfg_.gnss.lever_y_m, cfg_.gnss.lever_z_m);
+    const Eigen::Vector3d lever = lever_;
     if (!T_map_enu_) {
       gnss_unaligned_.push_back({k, f});
       std::vector<Eigen::Vector3d> enu, map;
@@ -315,6 +366,7 @@ void Lio3D::searchLoop(std::size_t k) {
 }
 
 void Lio3D::finish() {
+  drain(true);
   if (graph_->size() == 0) return;
   backend::OptimizerParams p;
   p.max_iterations = 50;

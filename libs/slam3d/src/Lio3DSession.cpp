@@ -2,6 +2,8 @@
 
 #include <mrpt/obs/CObservationIMU.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <iostream>
 #include <sstream>
 
@@ -55,7 +57,7 @@ void Lio3DSession::add(const io::Measurement& m) {
     const double scale = cfg_.gnss.use_hdop && fix->hdop > 0 ? fix->hdop : 1.0;
     const double sh = cfg_.gnss.sigma_horizontal_m * scale;
     const double sv = cfg_.gnss.sigma_vertical_m * scale * (fix->has_altitude ? 1.0 : 1000.0);
-    lio_.addGnss(m.stamp_s, enu_.toEnu(*fix), Eigen::Vector3d(sh, sh, sv));
+    lio_.addGnss(m.stamp_s, enu_.toEnu(*fix), Eigen::Vector3d(sh, sh, sv), m.T_base_sensor.translation());
     return;
   }
   if (m.kind != SensorKind::Cloud3D || !accept(m, cloud_label_)) return;
@@ -73,6 +75,11 @@ void Lio3DSession::add(const io::Measurement& m) {
   if (!c.hasTime()) {
     c = odometry3d::assignTimesByAzimuth(c, cfg_.lio.sweep_period_s, /*clockwise=*/true);
     ++sweeps_timed_by_azimuth_;
+  }
+  if (std::getenv("LIO3D_DEBUG") && lio_.stats().sweeps < 5 && c.hasTime()) {
+    const auto [a, b] = std::minmax_element(c.time_s.begin(), c.time_s.end());
+    std::cerr << "sweep " << m.stamp_s << " n " << c.size() << " t " << *a << " .. " << *b << " first "
+              << c.xyz.col(0).transpose() << "\n";
   }
   if (lio_.stats().sweeps == 0) first_sweep_s_ = m.stamp_s;
   last_sweep_s_ = m.stamp_s;
@@ -109,6 +116,9 @@ common::Json Lio3DSession::report(const slam::RunInfo& info) const {
   j["keyframes"] = s.keyframes;
   j["registration_failures"] = s.registration_failures;
   j["degenerate_sweeps"] = s.degenerate;
+  common::Json term = common::Json::object();
+  for (const auto& [name, n] : s.terminations) term[name] = n;
+  j["registration_terminations"] = term;
   j["imu_samples"] = imu_samples_;
   j["imu_without_gyro_or_accel"] = imu_without_data_;
   j["imu_static_init"] = s.static_init;

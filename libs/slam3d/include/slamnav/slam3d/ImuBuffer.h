@@ -48,6 +48,7 @@ class ImuBuffer {
   void dropBefore(double t_s);
   bool empty() const { return samples_.empty(); }
   double firstStamp() const { return samples_.empty() ? 0.0 : samples_.front().stamp_s; }
+  double lastStamp() const { return samples_.empty() ? 0.0 : samples_.back().stamp_s; }
   const ImuBufferStats& stats() const { return stats_; }
 
  private:

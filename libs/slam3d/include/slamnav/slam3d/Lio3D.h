@@ -11,6 +11,7 @@
 
 #include <Eigen/Geometry>
 #include <deque>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -39,6 +40,7 @@ struct Lio3DStats {
   double final_chi2 = 0;
   std::string final_termination;
   std::vector<std::string> warnings;  ///< first ones (IMU problems, init)
+  std::map<std::string, std::size_t> terminations;  ///< registration terminations, counted
 };
 
 struct SweepResult {
@@ -63,10 +65,13 @@ class Lio3D {
 
   /// A sample in the base frame. Problems (dropped samples, gaps) are counted and returned.
   std::optional<std::string> addImu(const imu::ImuSample& s);
-  /// A GNSS fix in local ENU with its per-axis standard deviations.
-  void addGnss(double stamp_s, const Eigen::Vector3d& enu, const Eigen::Vector3d& sigma_m);
-  /// A sweep in the base frame; time_s relative to stamp_s (empty: no deskew).
-  SweepResult addSweep(const odometry3d::Cloud3& sweep_in_base);
+  /// A GNSS fix in local ENU with its per-axis standard deviations and the
+  /// antenna's position in the base frame (lever arm).
+  void addGnss(double stamp_s, const Eigen::Vector3d& enu, const Eigen::Vector3d& sigma_m,
+               const Eigen::Vector3d& lever_base);
+  /// A sweep in the base frame; time_s relative to stamp_s (empty: no deskew). It is processed
+  /// once the IMU has covered it (or the next sweep came, or at finish()).
+  void addSweep(const odometry3d::Cloud3& sweep_in_base);
   void finish();
 
   struct TrajectoryPose {
@@ -84,6 +89,8 @@ class Lio3D {
 
  private:
   void initialize(double stamp_s);
+  void drain(bool all);
+  SweepResult processSweep(const odometry3d::Cloud3& sweep);
   odometry3d::SweepMotion sweepMotion(const odometry3d::Cloud3& c);
   Matrix6d odometryInformation(const Matrix6d& info) const;
   void addKeyframe(const odometry3d::Cloud3& cloud, const Eigen::Isometry3d& T_odom_base, double stamp_s);
@@ -92,6 +99,7 @@ class Lio3D {
   void warn(const std::string& w);
 
   Lio3DConfig cfg_;
+  std::deque<odometry3d::Cloud3> pending_;  ///< sweeps waiting for the IMU to cover them
   odometry3d::LidarOdometry3D odo_;
   std::unique_ptr<odometry3d::Registration3D> loop_matcher_;
   KeyframeSelector3D selector_;
@@ -104,6 +112,7 @@ class Lio3D {
   Eigen::Isometry3d prev_T_odom_base_ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d v_odom_ = Eigen::Vector3d::Zero();  ///< velocity of the base in odom
   Eigen::Vector3d w_base_ = Eigen::Vector3d::Zero();  ///< angular rate in base
+  std::deque<std::pair<double, Eigen::Isometry3d>> history_;  ///< recent (stamp, T_odom_base) for the velocity
   Matrix6d last_information_ = Matrix6d::Identity() * 1e4;  ///< of the last registered sweep
   // Keyframes
   std::vector<odometry3d::Cloud3> kf_clouds_;
@@ -114,6 +123,8 @@ class Lio3D {
     Eigen::Isometry3d T_kf_base;
   };
   std::vector<SweepRef> sweeps_;
+  std::vector<std::pair<double, Eigen::Isometry3d>> before_first_kf_;  ///< (stamp, T_odom_base) before init
+  std::optional<double> first_sweep_s_;
   // GNSS
   struct Fix {
     double stamp_s;
@@ -123,6 +134,7 @@ class Lio3D {
   std::deque<std::size_t> gnss_pending_;  ///< keyframes waiting for a fix after their stamp
   std::vector<std::pair<std::size_t, Fix>> gnss_unaligned_;  ///< (keyframe, interpolated fix) before alignment
   std::optional<Eigen::Isometry3d> T_map_enu_;
+  Eigen::Vector3d lever_ = Eigen::Vector3d::Zero();
   double last_gnss_factor_s_ = -1e18;
   std::vector<LoopRecord> loop_records_;
   std::size_t last_loop_kf_ = 0;

@@ -74,8 +74,8 @@ struct Keyframe3DParams {
   }
 };
 
+/// The lever arm is the GNSS observation's sensor pose (override: [sensor.LABEL] in the ingestion sections).
 struct Gnss3DParams {
-  double lever_x_m = 0, lever_y_m = 0, lever_z_m = 0;  ///< antenna in the base frame
   int min_fix_quality = 1;          ///< NMEA quality below: ignored
   double sigma_horizontal_m = 1.0;  ///< per fix, scaled by HDOP when given
   double sigma_vertical_m = 2.0;    ///< RMC fixes (no altitude) get 1000x this
@@ -89,9 +89,6 @@ struct Gnss3DParams {
 
   template <class V>
   void visit(V& v) {
-    v.field("lever_x_m", lever_x_m, "antenna x in the base frame", config::anyValue());
-    v.field("lever_y_m", lever_y_m, "antenna y in the base frame", config::anyValue());
-    v.field("lever_z_m", lever_z_m, "antenna z in the base frame", config::anyValue());
     v.field("min_fix_quality", min_fix_quality, "NMEA fix quality needed", config::between(0, 9));
     v.field("sigma_horizontal_m", sigma_horizontal_m, "horizontal std of a fix", config::positive());
     v.field("sigma_vertical_m", sigma_vertical_m, "vertical std of a fix", config::positive());
