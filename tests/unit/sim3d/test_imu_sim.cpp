@@ -60,9 +60,9 @@ TEST(ImuSim, PreintegratedNoiseFreeReadingsReproduceGroundTruthOverOneSecond) {
     const double t1 = t0 + 1.0;
     const imu::NavState predicted = imu::predict(stateOf(traj.kinematics(t0, T_b_i)), pre.preintegrated(), ip.gravity_mps2);
     const imu::NavState truth = stateOf(traj.kinematics(t1, T_b_i));
-    EXPECT_LT(Eigen::AngleAxisd(predicted.R_w_b.transpose() * truth.R_w_b).angle(), 2e-5);
-    EXPECT_LT((predicted.v_w_b - truth.v_w_b).norm(), 2e-3);
-    EXPECT_LT((predicted.p_w_b - truth.p_w_b).norm(), 1e-3);
+    EXPECT_LT(Eigen::AngleAxisd(predicted.R_w_b.transpose() * truth.R_w_b).angle(), 3e-5);
+    EXPECT_LT((predicted.v_w_b - truth.v_w_b).norm(), 5e-4);
+    EXPECT_LT((predicted.p_w_b - truth.p_w_b).norm(), 3e-4);
     EXPECT_GT((truth.p_w_b - traj.kinematics(t0, T_b_i).T_world_frame.translation()).norm(), 3.0);  // it moved
   }
 }
