@@ -1,0 +1,87 @@
+// End to end: `slamnav simulate` writes a short 3D run (VLP-16 packets, IMU
+// 200 Hz, GPS 5 Hz, ground truth) from the test's own scenario, `slamnav map
+// --config ini/lio-3d.ini` maps it; the trajectory is within a ground-truth
+// bound, every sweep has a pose and every output is written. A truncated copy
+// of the log still writes everything read before the cut (exit code 1).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "slamnav/eval/AbsoluteTrajectoryError.h"
+#include "slamnav/eval/TumFile.h"
+
+namespace fs = std::filesystem;
+using namespace slamnav;
+
+namespace {
+std::string tmp() {
+  const char* t = std::getenv("TMPDIR");
+  return t ? t : "/tmp";
+}
+int run(const std::string& args) {
+  const std::string cmd = std::string(SLAMNAV_EXE) + " " + args + " > /dev/null 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class Lio3DSim : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = tmp() + "/lio3d_sim";
+    fs::create_directories(dir_);
+    log_ = dir_ + "/short.rawlog";
+    const std::string scenario = std::string(SLAMNAV_SOURCE_DIR) + "/tests/integration/slam3d/short-parking.ini";
+    ASSERT_EQ(run("simulate --scenario " + scenario + " --out " + log_), 0);
+  }
+  static std::string dir_, log_;
+};
+std::string Lio3DSim::dir_, Lio3DSim::log_;
+}  // namespace
+
+TEST_F(Lio3DSim, MapsAShortRunWithinTheGroundTruthBound) {
+  const std::string out = dir_ + "/map";
+  ASSERT_EQ(run("map --config " + std::string(SLAMNAV_SOURCE_DIR) + "/ini/lio-3d.ini --input " + log_ + " --out " + out), 0);
+  for (const char* f : {"trajectory.tum", "keyframes.tum", "graph.g2o", "map.pcd", "map.ply", "scene.3Dscene",
+                        "map.simplemap", "loop_closures.csv", "effective.ini", "report.json"})
+    EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+  const eval::Trajectory est = eval::readTum(out + "/trajectory.tum");
+  const eval::Trajectory gt = eval::readTum(log_ + ".gt.tum");
+  EXPECT_EQ(est.size(), gt.size());  // a pose for every sweep
+  eval::AteParams p;
+  p.alignment = eval::Alignment::Se3;
+  const eval::AteResult ate = eval::computeAte(est, gt, p);
+  ASSERT_TRUE(ate.ok());
+  EXPECT_LT(ate.translation_m.rmse, 0.15);  // measured 0.03 m over ~30 m with a turn
+  EXPECT_LT(ate.rotation_deg.rmse, 1.0);
+  // Without alignment too: the map frame is gravity-aligned and the GNSS factors tie it to ENU.
+  p.alignment = eval::Alignment::None;
+  EXPECT_LT(eval::computeAte(est, gt, p).translation_m.rmse, 0.3);
+  const std::string report = read(out + "/report.json");
+  EXPECT_NE(report.find("\"imu_static_init\": \"ok\""), std::string::npos) << report;
+  EXPECT_NE(report.find("\"gnss_aligned\": true"), std::string::npos) << report;
+  EXPECT_EQ(read(out + "/map.pcd").rfind("# .PCD v0.7", 0), 0u);
+}
+
+TEST_F(Lio3DSim, TruncatedLogKeepsWhatWasRead) {
+  const std::string cut = dir_ + "/cut.rawlog";
+  {
+    const std::string all = read(log_);
+    std::ofstream(cut, std::ios::binary).write(all.data(), static_cast<std::streamsize>(all.size() / 3));
+  }
+  const std::string out = dir_ + "/cut";
+  EXPECT_EQ(run("map --config " + std::string(SLAMNAV_SOURCE_DIR) + "/ini/lio-3d.ini --input " + cut + " --out " + out), 1);
+  const eval::Trajectory est = eval::readTum(out + "/trajectory.tum");
+  EXPECT_GT(est.size(), 10u);
+  EXPECT_TRUE(fs::exists(out + "/map.pcd"));
+  EXPECT_NE(read(out + "/report.json").find("\"complete\": false"), std::string::npos);
+}
