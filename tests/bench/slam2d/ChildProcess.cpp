@@ -27,6 +27,7 @@ ChildResult runChild(const std::vector<std::string>& argv, const std::string& cw
   struct rusage ru {};
   wait4(pid, &status, 0, &ru);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.cpu_seconds = double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   r.peak_rss_mib = static_cast<double>(ru.ru_maxrss) / 1024.0;
   return r;

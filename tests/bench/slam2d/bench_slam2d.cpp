@@ -154,16 +154,18 @@ std::string tableRows(const Dataset& d, const std::vector<Row>& rows) {
   const Row& icp = rows[1];
   std::ostringstream o;
   for (const Row& r : rows) {
-    const bool timed = r.run.seconds > 0;
-    const double rate = timed ? static_cast<double>(r.scans) / r.run.seconds : 0;
-    const double icp_rate = icp.run.seconds > 0 ? static_cast<double>(icp.scans) / icp.run.seconds : 0;
+    // Rates per CPU second of the child (user + system): the machine is shared,
+    // and wall time measures the neighbours' load as much as the program.
+    const bool timed = r.run.cpu_seconds > 0;
+    const double rate = timed ? static_cast<double>(r.scans) / r.run.cpu_seconds : 0;
+    const double icp_rate = icp.run.cpu_seconds > 0 ? static_cast<double>(icp.scans) / icp.run.cpu_seconds : 0;
     std::string rel = "–";
     if (r.rel_t_mean)
       rel = fmt(r.rel_t_mean, "%.4f") + " ± " + fmt(r.rel_t_std, "%.4f") + " m / " + fmt(r.rel_r_mean, "%.2f") +
             " ± " + fmt(r.rel_r_std, "%.2f") + "°";
     o << "| " << d.name << " | " << r.method << " | " << r.scans << " | " << fmt(r.ate_m) << " | "
       << (r.ate_m && icp.ate_m && *icp.ate_m > 0 ? fmt(*r.ate_m / *icp.ate_m, "%.2f") : "–") << " | " << rel
-      << " | " << (timed ? fmt(rate, "%.0f") : "–") << " | "
+      << " | " << (timed ? fmt(rate, "%.0f") : "–") << " | " << (timed ? fmt(r.run.seconds, "%.2f") : "–") << " | "
       << (timed && icp_rate > 0 ? fmt(rate / icp_rate, "%.2f") : "–") << " | "
       << (timed ? fmt(r.run.peak_rss_mib, "%.0f") : "–") << " | " << (r.run.exit_code > 0 ? "exit " + std::to_string(r.run.exit_code) : "")
       << " |\n";
@@ -183,9 +185,11 @@ int main(int argc, char** argv) {
         << "Reproduce: `build/bin/bench_slam2d` (after `bash .ci/setup.sh`). Same default `ini/slam-2d.ini` for "
            "every log; icp-slam runs `icp-slam_demo_LM.ini` on `slamnav convert`'s rawlog of the same log. ATE: RMSE "
            "after planar alignment over every ground-truth stamp; relations: Kümmerle et al. 2009 metric (ACES). "
-           "Ratios are to icp-slam (ATE: lower is better; rate: higher is better).\n\n"
-        << "| log | method | scans | ATE m | ATE / icp-slam | relations (trans / rot) | scans/s | rate / icp-slam | "
-           "peak RSS MiB | note |\n|---|---|---|---|---|---|---|---|---|---|\n";
+           "Ratios are to icp-slam (ATE: lower is better; rate: higher is better). scans/s is per CPU second of the "
+           "process (user + system): the 2-core machine is shared, so wall "
+           "time, also given, depends on the neighbours' load).\n\n"
+        << "| log | method | scans | ATE m | ATE / icp-slam | relations (trans / rot) | scans/s | wall s | rate / icp-slam | "
+           "peak RSS MiB | note |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Dataset& d : datasets()) {
     if (!only.empty() && d.name.find(only) == std::string::npos) continue;
     std::cerr << "bench_slam2d: " << d.name << "\n";
