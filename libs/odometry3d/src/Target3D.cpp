@@ -112,7 +112,9 @@ void Target3D::computeNormal(const Eigen::Vector3f& p, Eigen::Vector3f& normal, 
 
 std::optional<Target3D::Neighbour> Target3D::nearest(const Eigen::Vector3f& p, float max_dist_m) const {
   const double inv = 1.0 / params_.voxel_m;
-  const float r = max_dist_m;
+  // Search at most the 27 voxels around p (KISS-ICP): beyond one voxel edge a
+  // nearest neighbour is not worth the cost (a 2 m ball over 1 m voxels is 125).
+  const float r = std::min(max_dist_m, float(params_.voxel_m));
   const int x0 = int(std::floor((p.x() - r) * inv)), x1 = int(std::floor((p.x() + r) * inv));
   const int y0 = int(std::floor((p.y() - r) * inv)), y1 = int(std::floor((p.y() + r) * inv));
   const int z0 = int(std::floor((p.z() - r) * inv)), z1 = int(std::floor((p.z() + r) * inv));

@@ -25,12 +25,15 @@ struct LidarOdometry3DParams {
   LocalMap3DParams local_map;  ///< [local_map3d], not visited here
   // Adaptive pairing distance (KISS-ICP, Vizzo et al. RA-L 2023, eq. 4): 3 sigma of
   // the recent prediction errors, from initial_threshold_m until enough motion.
-  double initial_threshold_m = 2.0;
+  // Pairing beyond [local_map3d] voxel_m is not searched (27 voxels at most).
+  double initial_threshold_m = 1.0;
   double min_threshold_m = 0.3;
-  double max_threshold_m = 3.0;
+  double max_threshold_m = 1.0;
   double threshold_range_m = 50.0;  ///< lever arm of rotation errors (max range of the sweep)
   double min_motion_m = 0.1;        ///< smaller motions do not adapt the threshold
-  bool insert_unregistered = false;  ///< also add sweeps that failed to register (at the prediction)
+  /// Also add sweeps that failed to register, at the prediction (KISS-ICP always inserts):
+  /// without it one failure starves the map and every later sweep fails too.
+  bool insert_unregistered = true;
 
   template <class V>
   void visit(V& v) {

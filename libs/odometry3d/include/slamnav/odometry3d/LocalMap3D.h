@@ -13,7 +13,7 @@ namespace slamnav::odometry3d {
 
 struct LocalMap3DParams {
   Target3DParams target;      ///< voxel, points per voxel, normals, NDT cells
-  double radius_m = 60.0;     ///< voxels farther from the pose are dropped
+  double radius_m = 100.0;    ///< voxels farther from the pose are dropped (>= the sweep's max range)
   std::size_t max_points = 300000;  ///< hard cap: the farthest voxels go first
 
   template <class V>

@@ -78,7 +78,7 @@ class Target3D {
     bool has_normal = false;
     float distance2 = 0;
   };
-  /// Nearest kept point within max_dist_m (searched in the voxels the ball overlaps).
+  /// Nearest kept point within min(max_dist_m, voxel_m) (searched in the voxels that ball overlaps).
   std::optional<Neighbour> nearest(const Eigen::Vector3f& p, float max_dist_m) const;
   /// The NDT cell of the voxel containing p and of its 6 face neighbours that have a Gaussian (DIRECT7).
   void cellsAround(const Eigen::Vector3d& p, std::vector<const NdtCell*>& out) const;
