@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "slamnav/backend/RobustKernel.h"
 #include "slamnav/odometry3d/Deskew.h"
@@ -174,11 +172,6 @@ SweepResult Lio3D::processSweep(const Cloud3& sweep) {
   const bool registered = r.converged || first;
   if (!registered) ++stats_.registration_failures;
   ++stats_.terminations[r.termination];
-  if (std::getenv("LIO3D_DEBUG") && stats_.sweeps < 40)
-    std::fprintf(stderr, "sweep %zu: %s fit %.3f ov %.2f it %d n %zu map %zu pair %.2f pred %.2f %.2f est %.2f %.2f\n",
-                 stats_.sweeps, r.termination.c_str(), r.fitness_m, r.overlap, r.iterations, cloud.size(),
-                 odo_.localMapSize(), odo_.pairingDistance(), pred.translation().x(), pred.translation().y(),
-                 r.T_target_source.translation().x(), r.T_target_source.translation().y());
   if (r.degenerate) ++stats_.degenerate;
   const Eigen::Isometry3d T = r.T_target_source;
   if (registered && !first) last_information_ = r.information;

@@ -2,8 +2,6 @@
 
 #include <mrpt/obs/CObservationIMU.h>
 
-#include <algorithm>
-#include <cstdlib>
 #include <iostream>
 #include <sstream>
 
@@ -75,11 +73,6 @@ void Lio3DSession::add(const io::Measurement& m) {
   if (!c.hasTime()) {
     c = odometry3d::assignTimesByAzimuth(c, cfg_.lio.sweep_period_s, /*clockwise=*/true);
     ++sweeps_timed_by_azimuth_;
-  }
-  if (std::getenv("LIO3D_DEBUG") && lio_.stats().sweeps < 5 && c.hasTime()) {
-    const auto [a, b] = std::minmax_element(c.time_s.begin(), c.time_s.end());
-    std::cerr << "sweep " << m.stamp_s << " n " << c.size() << " t " << *a << " .. " << *b << " first "
-              << c.xyz.col(0).transpose() << "\n";
   }
   if (lio_.stats().sweeps == 0) first_sweep_s_ = m.stamp_s;
   last_sweep_s_ = m.stamp_s;
