@@ -187,6 +187,8 @@ NavOutput NavigatorCore::follow(const NavInput& in) {
     if (goal.yaw_rad) {
       const double e = common::wrapAngle(*goal.yaw_rad - in.T_map_base.yaw);
       if (std::abs(e) > goal.yaw_tolerance_rad || std::abs(in.velocity.w_radps) > 0.2) {
+        // A polygon footprint sweeps other cells while it turns: never turn into an obstacle.
+        if (turnCollides(in, e)) return fail(FailureReason::Stuck, "turning to the goal heading would collide");
         progress_.reset();
         return running(control::rotateTowards(e, in.velocity, cfg_.rotate_recovery.rotate));
       }
@@ -219,6 +221,26 @@ NavOutput NavigatorCore::follow(const NavInput& in) {
   if (oscillation_.update(in.stamp_s, r.cmd, in.T_map_base)) return startRecovery(in, "oscillating");
   if (!progress_.update(in.T_map_base, in.stamp_s)) return startRecovery(in, "no progress");
   return running(r.cmd);
+}
+
+// The footprint at every 2 deg between the current heading and the goal
+// heading (the way rotateTowards turns), against the costmap and the scan.
+// Only a collision the turn brings counts: a circle already within the scan
+// margin of a wall may still turn on the spot.
+bool NavigatorCore::turnCollides(const NavInput& in, double yaw_error_rad) {
+  const planning::Costmap local = layer_.apply(
+      planning::extractWindow(static_, in.T_map_base.translation(), cfg_.navigator.local_window_m), in.stamp_s);
+  const control::CollisionChecker checker(local, footprint_, in.T_map_base, in.obstacles_base,
+                                          dwa_.params().scan_margin_m);
+  if (checker.collides(in.T_map_base)) return false;
+  const double step = 2.0 * M_PI / 180.0;
+  const int n = static_cast<int>(std::ceil(std::abs(yaw_error_rad) / step));
+  for (int k = 1; k <= n; ++k) {
+    common::Pose2 T = in.T_map_base;
+    T.yaw = common::wrapAngle(T.yaw + yaw_error_rad * k / n);
+    if (checker.collides(T)) return true;
+  }
+  return false;
 }
 
 NavOutput NavigatorCore::startRecovery(const NavInput& in, const std::string& why) {

@@ -174,3 +174,30 @@ TEST(NavigatorCore, RequestTimeLimit) {
   EXPECT_EQ(d.last.phase, NavPhase::Failed);
   EXPECT_EQ(d.last.reason, FailureReason::TimedOut);
 }
+
+// A long polygon robot in a corridor narrower than its length: turning to a
+// goal heading across the corridor would hit the walls, so the navigator
+// fails (typed) instead of rotating into them; along the corridor it arrives.
+TEST(NavigatorCore, GoalHeadingNeverTurnsAPolygonIntoAWall) {
+  auto world = room();
+  box(world, 0, 0, 9.95, 4.55);  // corridor 4.55 < y < 5.45 (0.9 m wide)
+  box(world, 0, 5.45, 9.95, 9.95);
+  const planning::Footprint fp = planning::Footprint::polygon(
+      {Eigen::Vector2d(0.6, 0.2), Eigen::Vector2d(-0.6, 0.2), Eigen::Vector2d(-0.6, -0.2), Eigen::Vector2d(0.6, -0.2)});
+  for (const double goal_yaw : {M_PI / 2, M_PI}) {
+    NavigatorCore nav(fastConfig(), world, fp);
+    Goal g{Eigen::Vector2d(6, 5), 0.3, std::nullopt};
+    g.yaw_rad = goal_yaw;
+    nav.setGoals({g});
+    const Drive d = drive(nav, world, common::Pose2(3, 5, 0), 20);
+    EXPECT_EQ(d.last.phase, NavPhase::Failed) << d.last.detail;
+    EXPECT_EQ(d.last.reason, FailureReason::Stuck) << d.last.detail;
+    EXPECT_NE(d.last.detail.find("goal heading"), std::string::npos) << d.last.detail;
+  }
+  NavigatorCore nav(fastConfig(), world, fp);  // heading along the corridor: no turn needed
+  Goal g{Eigen::Vector2d(6, 5), 0.3, std::nullopt};
+  g.yaw_rad = 0.0;
+  nav.setGoals({g});
+  const Drive d = drive(nav, world, common::Pose2(3, 5, 0), 20);
+  EXPECT_EQ(d.last.phase, NavPhase::Arrived) << d.last.detail;
+}

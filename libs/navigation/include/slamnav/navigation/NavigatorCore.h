@@ -79,6 +79,7 @@ class NavigatorCore {
   NavOutput fail(FailureReason r, const std::string& detail);
   NavOutput plan(const NavInput& in, const planning::Costmap& live);
   NavOutput follow(const NavInput& in);
+  bool turnCollides(const NavInput& in, double yaw_error_rad);
   NavOutput recover(const NavInput& in);
   NavOutput startRecovery(const NavInput& in, const std::string& why);
   bool pathBlocked(const NavInput& in, planning::Costmap& live_out);
