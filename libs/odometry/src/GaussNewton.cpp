@@ -10,30 +10,10 @@ namespace slamnav::odometry::detail {
 
 Step solveStep(const LinearSystem& sys, double length_m, double eigen_ratio) {
   const Eigen::Vector3d s(1.0, 1.0, 1.0 / std::max(length_m, 1e-3));
-  const Eigen::Matrix3d Hs = s.asDiagonal() * sys.H * s.asDiagonal();
-  const Eigen::Vector3d gs = s.asDiagonal() * sys.g;
   // Which directions the geometry constrains: from the line pairs when there
   // are any (point pairs also "constrain" a corridor by its sampling pattern).
   const Eigen::Matrix3d& Hg = sys.line_pairs >= 3 ? sys.H_line : sys.H;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(s.asDiagonal() * Hg * s.asDiagonal());
-  const Eigen::Vector3d& lambda = es.eigenvalues();  // ascending
-  Step step;
-  Eigen::Matrix<double, 3, Eigen::Dynamic> P(3, 0);  // observable directions
-  for (int i = 0; i < 3; ++i) {
-    const bool weak = lambda(2) <= 0 || lambda(i) <= eigen_ratio * lambda(2) || lambda(i) <= 1e-12 * (1 + lambda(2));
-    if (weak) {
-      step.basis.col(step.degenerate_dims++) = es.eigenvectors().col(i);
-    } else {
-      P.conservativeResize(3, P.cols() + 1);
-      P.col(P.cols() - 1) = es.eigenvectors().col(i);
-    }
-  }
-  if (P.cols() == 0) return step;
-  // Gauss-Newton restricted to the observable subspace (solution remapping).
-  const Eigen::MatrixXd Hp = P.transpose() * Hs * P;
-  const Eigen::VectorXd y = Hp.ldlt().solve(-(P.transpose() * gs));
-  step.delta = s.asDiagonal() * (P * y);
-  return step;
+  return solveObservableStep<3>(sys.H, sys.g, Hg, s, eigen_ratio);
 }
 
 double rmsRadius(const Points2& pts) {

@@ -9,6 +9,7 @@
 #include "slamnav/odometry/MatchResult.h"
 #include "slamnav/odometry/MatchTarget.h"
 #include "slamnav/odometry/MatcherParams.h"
+#include "slamnav/odometry/ObservableStep.h"
 
 namespace slamnav::odometry::detail {
 
@@ -25,11 +26,7 @@ struct LinearSystem {
   double sum2_point = 0.0;  ///< squared nearest-neighbour distances of all pairs
 };
 
-struct Step {
-  Eigen::Vector3d delta = Eigen::Vector3d::Zero();
-  int degenerate_dims = 0;
-  Eigen::Matrix3d basis = Eigen::Matrix3d::Zero();
-};
+using Step = ObservableStep<3>;
 
 /// Solve in coordinates scaled by diag(1, 1, length_m) so that eigenvalues
 /// compare translation and rotation fairly; directions whose eigenvalue is

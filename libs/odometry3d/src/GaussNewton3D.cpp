@@ -1,6 +1,5 @@
 #include "GaussNewton3D.h"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 
 #include "slamnav/odometry/RobustKernel.h"
@@ -49,27 +48,7 @@ double rmsRadius(const Eigen::Matrix3Xf& pts) {
 }
 
 Step6 solveStep(const Matrix6d& H, const Vector6d& g, const Matrix6d& H_geom, double L, double ratio) {
-  const Vector6d s = scaleOf(L);
-  const Matrix6d Hs = s.asDiagonal() * H * s.asDiagonal();
-  const Vector6d gs = s.asDiagonal() * g;
-  Eigen::SelfAdjointEigenSolver<Matrix6d> es(s.asDiagonal() * H_geom * s.asDiagonal());
-  const Vector6d& lambda = es.eigenvalues();  // ascending
-  Step6 step;
-  Eigen::Matrix<double, 6, Eigen::Dynamic> P(6, 0);  // observable directions
-  for (int i = 0; i < 6; ++i) {
-    const bool weak = lambda(5) <= 0 || lambda(i) <= ratio * lambda(5) || lambda(i) <= 1e-12 * (1 + lambda(5));
-    if (weak) {
-      step.basis.col(step.degenerate_dims++) = es.eigenvectors().col(i);
-    } else {
-      P.conservativeResize(6, P.cols() + 1);
-      P.col(P.cols() - 1) = es.eigenvectors().col(i);
-    }
-  }
-  if (P.cols() == 0) return step;
-  const Eigen::MatrixXd Hp = P.transpose() * Hs * P;
-  const Eigen::VectorXd y = Hp.ldlt().solve(-(P.transpose() * gs));
-  step.delta = s.asDiagonal() * (P * y);
-  return step;
+  return odometry::solveObservableStep<6>(H, g, H_geom, scaleOf(L), ratio);
 }
 
 LinearSystem6 icpSystem(const Eigen::Matrix3Xf& source, const Target3D& target, const Eigen::Isometry3d& T,

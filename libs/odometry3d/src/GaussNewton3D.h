@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "slamnav/odometry/ObservableStep.h"
 #include "slamnav/odometry3d/Registration3D.h"
 
 namespace slamnav::odometry3d::detail {
@@ -22,11 +23,7 @@ struct LinearSystem6 {
   double sum2_residual = 0;  ///< squared residuals: point-to-plane where a normal exists, else point-to-point
 };
 
-struct Step6 {
-  Vector6d delta = Vector6d::Zero();
-  int degenerate_dims = 0;
-  Matrix6d basis = Matrix6d::Zero();
-};
+using Step6 = odometry::ObservableStep<6>;
 
 /// T * (Exp(phi), rho).
 Eigen::Isometry3d plus(const Eigen::Isometry3d& T, const Vector6d& d);
