@@ -21,18 +21,21 @@ struct Scene {
                      backend::Key(3), backend::Key(4), backend::Key(5)};
   std::vector<backend::Variable> vars;
   std::shared_ptr<ImuFactor> factor;
+  Eigen::Vector3d lever;
 
-  Scene() {
+  /// The true motion is the IMU point's; the pose variables are the base, `lever` from it.
+  explicit Scene(const Eigen::Vector3d& lever_base_imu = Eigen::Vector3d::Zero()) : lever(lever_base_imu) {
     ImuPreintegrator p(noise, ImuParams{}, bias);
     for (const auto& s : m.samples(0.005, 200, bias)) p.add(s);
-    factor = std::make_shared<ImuFactor>(keys, p.preintegrated(), noise, m.gravity_mps2);
+    factor = std::make_shared<ImuFactor>(keys, p.preintegrated(), noise, m.gravity_mps2, lever);
     addEnd(m.start, keys.pose_i, keys.vel_i, keys.bias_i, true);
     addEnd(m.at(1.0), keys.pose_j, keys.vel_j, keys.bias_j, false);
   }
   void addEnd(const NavState& s, backend::Key pose, backend::Key vel, backend::Key b, bool fixed) {
     Eigen::VectorXd bv(6);
     bv << bias.gyro_radps, bias.accel_mps2;
-    vars.push_back(backend::Variable::makeSe3(pose, s.p_w_b, Eigen::Quaterniond(s.R_w_b), fixed));
+    vars.push_back(
+        backend::Variable::makeSe3(pose, s.p_w_b - s.R_w_b * lever, Eigen::Quaterniond(s.R_w_b), fixed));
     vars.push_back(backend::Variable::makeEuclidean(vel, s.v_w_b, fixed));
     vars.push_back(backend::Variable::makeEuclidean(b, bv, fixed));
   }
@@ -45,8 +48,7 @@ struct Scene {
 
 }  // namespace
 
-TEST(ImuFactor, ZeroAtTruthAndJacobiansMatchRetract) {
-  Scene s;
+void expectZeroAtTruthAndJacobiansMatchRetract(const Scene& s) {
   EXPECT_LT(s.factor->chi2(s.refs(s.vars)), 1e-3);
   std::vector<backend::Variable> x = s.vars;  // move j off the truth
   const double dj[6] = {0.1, -0.2, 0.05, 0.03, -0.02, 0.04};
@@ -68,6 +70,22 @@ TEST(ImuFactor, ZeroAtTruthAndJacobiansMatchRetract) {
       EXPECT_LT((num - L.J[k].col(c)).cwiseAbs().maxCoeff(), 1e-5) << "variable " << k << " column " << c;
     }
   }
+}
+
+TEST(ImuFactor, ZeroAtTruthAndJacobiansMatchRetract) { expectZeroAtTruthAndJacobiansMatchRetract(Scene()); }
+
+TEST(ImuFactor, LeverArmZeroAtTruthAndJacobiansMatchRetract) {
+  expectZeroAtTruthAndJacobiansMatchRetract(Scene(Eigen::Vector3d(0.1, 0.05, 1.2)));
+}
+
+TEST(ImuFactor, LeverArmIgnoredIsInconsistent) {
+  // The same base poses with the factor told the IMU is at the base origin: the mast's swing
+  // (0.5 rad/s about x, y over 1 s at 1.2 m) shows up as a large residual.
+  const Scene with(Eigen::Vector3d(0.1, 0.05, 1.2));
+  Scene without;
+  without.vars = with.vars;
+  EXPECT_LT(with.factor->chi2(with.refs(with.vars)), 1e-3);
+  EXPECT_GT(without.factor->chi2(without.refs(without.vars)), 1e3);
 }
 
 TEST(ImuFactor, OptimizerRecoversKeyframeJ) {
