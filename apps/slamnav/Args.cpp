@@ -33,6 +33,7 @@ Args::Args(std::string command, const std::vector<std::string>& argv,
         value = argv[++i];
       }
       options_[name] = value;
+      repeated_[name].push_back(value);
     } else {
       throw UsageError(command_ + ": unknown option --" + name);
     }
@@ -52,6 +53,11 @@ std::optional<std::string> Args::option(const std::string& name) const {
   const auto it = options_.find(name);
   if (it == options_.end()) return std::nullopt;
   return it->second;
+}
+
+std::vector<std::string> Args::options(const std::string& name) const {
+  const auto it = repeated_.find(name);
+  return it == repeated_.end() ? std::vector<std::string>{} : it->second;
 }
 
 std::string Args::required(const std::string& name) const {

@@ -25,6 +25,8 @@ class Args {
   /// The positional at `i`, or a UsageError naming `what`.
   const std::string& positional(std::size_t i, const std::string& what) const;
   std::optional<std::string> option(const std::string& name) const;
+  /// Every value of a repeatable option, in command-line order (option() gives the last).
+  std::vector<std::string> options(const std::string& name) const;
   /// The option's value, or a UsageError when it is missing.
   std::string required(const std::string& name) const;
   bool flag(const std::string& name) const { return flags_.count(name) > 0; }
@@ -36,6 +38,7 @@ class Args {
   std::vector<std::string> argv_;
   std::vector<std::string> positional_;
   std::map<std::string, std::string> options_;
+  std::map<std::string, std::vector<std::string>> repeated_;
   std::set<std::string> flags_;
 };
 

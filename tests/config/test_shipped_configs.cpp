@@ -45,6 +45,7 @@ const std::map<std::string, LoadFn>& loaders() {
       {"live-rplidar-odom.ini", [](config::Loader& l) { live::loadLiveConfig(l); }},
       {"live-hokuyo-xsens.ini", [](config::Loader& l) { live::loadLiveConfig(l); }},
       {"live-vlp16-xsens-gps.ini", [](config::Loader& l) { live::loadLiveConfig(l); }},
+      {"live-sim-nav.ini", [](config::Loader& l) { live::loadLiveConfig(l); }},
   };
   return m;
 }

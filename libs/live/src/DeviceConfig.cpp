@@ -3,6 +3,7 @@
 #include <mrpt/hwdrivers/CGenericSensor.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <set>
 #include <sstream>
 
@@ -65,6 +66,8 @@ std::string driverText(const config::IniFile& ini, const std::string& section, c
     text << k << " = " << ini.value(section, k).value_or("") << "\n";
   }
   if (!has_label) text << "sensorLabel = " << name << "\n";
+  // Our simulated devices resolve their files against the INI's folder.
+  text << "slamnav_ini_dir = " << std::filesystem::absolute(ini.name()).parent_path().string() << "\n";
   return text.str();
 }
 
@@ -118,7 +121,7 @@ void checkDriver(const config::IniFile& ini, DeviceConfig& d) {
 
 const std::vector<std::string>& knownDrivers() {
   static const std::vector<std::string> v = {
-      "CSlamnavReplaySensor", "CRoboPeakLidar", "CHokuyoURG",    "CSickLaserUSB", "CSickLaserSerial",
+      "CSlamnavReplaySensor", "CSlamnavSimLidar", "CSlamnavSimOdometry", "CRoboPeakLidar", "CHokuyoURG",    "CSickLaserUSB", "CSickLaserSerial",
       "CLMS100Eth",           "CSICKTim561Eth", "CVelodyneScanner", "CIMUXSens_MT4", "CGPSInterface",
       "CNTRIPEmitter",        "CCameraSensor",  "COpenNI2Sensor"};
   return v;

@@ -7,6 +7,8 @@
 #include "slamnav/common/Error.h"
 #include "slamnav/common/StopRequest.h"
 #include "slamnav/io/MeasurementStream.h"
+#include "slamnav/live/LiveLocalization.h"
+#include "slamnav/live/LiveNavigation.h"
 #include "slamnav/live/LiveSource.h"
 #include "slamnav/live/Recorder.h"
 #include "slamnav/live/SimBase.h"
@@ -39,16 +41,20 @@ Json deviceJson(const DeviceStatus& d, std::size_t queue_drops) {
   return j;
 }
 
-/// The base of [base] type = sim, advanced with the wall clock.
+/// The base of [base] type = sim, advanced with the wall clock (hostNow), published as
+/// "base" for the simulated devices that ride on it.
 struct Base {
-  SimBase sim;
+  std::shared_ptr<SimBase> sim;
   BaseAdapter adapter;
-  double last_s;
-  Base(const BaseParams& p, double now)
-      : adapter(sim, p, [] { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }),
-        last_s(now) {
+  Base(const BaseParams& p, const sim::RobotParams& robot)
+      : sim(std::make_shared<SimBase>(robot.limits, common::Pose2(p.sim_start_x_m, p.sim_start_y_m,
+                                                                  p.sim_start_yaw_deg * M_PI / 180))),
+        adapter(*sim, p, [] { return hostNow(); }) {
+    sim->advanceTo(hostNow());
+    registerSimBase("base", sim);
     adapter.startWatchdogThread(std::max(5, p.watchdog_ms / 5));
   }
+  ~Base() { unregisterSimBase("base"); }
 };
 
 class Run {
@@ -62,8 +68,28 @@ class Run {
     auto src = std::make_unique<LiveSource>(cfg.devices, cfg.live, tap);
     source_ = src.get();
     stream_ = std::make_unique<io::MeasurementStream>(std::move(src), cfg.map.ingest, "live");
-    session_ = slam::makeMapSession(cfg.map, out);
-    if (cfg.base.type == "sim") base_ = std::make_unique<Base>(cfg.base, t0_);
+    if (cfg.base.type == "sim") base_ = std::make_unique<Base>(cfg.base, cfg.robot);
+    if (opt.map_path.empty()) {
+      if (!opt.goals.empty()) throw common::UsageError("live: --goal / --goals need --map (the map to navigate on)");
+      session_ = slam::makeMapSession(cfg.map, out);
+    } else {
+      if (!cfg.navigation)
+        throw common::ConfigError(cfg_path(), "live", "navigation_config",
+                                  "--map needs the localizer's settings: name the navigator's INI (e.g. navigate.ini)");
+      auto map = loadPriorMap(opt.map_path);
+      LocalizationOptions lo{opt.initial_pose, cfg.map.pipeline.scan_label, opt.map_path};
+      auto loc = std::make_unique<LiveLocalization>(map, cfg.navigation->localizer, lo, out);
+      loc_ = loc.get();
+      session_ = std::move(loc);
+      if (!opt.goals.empty()) {
+        if (!base_)
+          throw common::ConfigError(cfg_path(), "base", "type", "navigation (--goal) needs a robot base (type = sim)");
+        base_->adapter.setPoseSource([this] { return loc_->poseNow(); });
+        base_->adapter.setObstacleSource([this] { return loc_->obstaclesNow(); });
+        nav_ = std::make_unique<LiveNavigation>(*cfg.navigation, cfg.robot, cfg.live, map, opt.goals, base_->adapter,
+                                                *loc_, base_->sim);
+      }
+    }
     duration_s_ = opt.duration_s >= 0 ? opt.duration_s : cfg.live.duration_s;
   }
 
@@ -87,6 +113,11 @@ class Run {
           break;
         }
         safety(now);
+        if (nav_ && !ending && now >= next_nav_s_) {
+          nav_->step(now);
+          next_nav_s_ = std::max(next_nav_s_ + nav_->periodS(), now);
+          if (nav_->done()) end(r, navigationEnd(), ending);
+        }
         printEvents();
         if (now >= next_status && opt_.status) {
           *opt_.status << "\r" << status_.update(snapshot(now)) << "\033[K" << std::flush;
@@ -106,7 +137,15 @@ class Run {
   }
 
  private:
+  std::string cfg_path() const { return cfg_.source; }
+
+  std::string navigationEnd() const {
+    return "navigation finished: " + std::to_string(nav_->arrived()) + " of " + std::to_string(nav_->goals().size()) +
+           " goal(s) reached";
+  }
+
   void end(LiveRunResult& r, const std::string& why, bool& ending) {
+    if (nav_ && !nav_->done()) nav_->abort(why, "", hostNow());
     r.stop_reason = why;
     ending = true;
     source_->requestEnd();
@@ -120,8 +159,7 @@ class Run {
     for (std::size_t d : source_->lostDevices(now))
       if (cfg_.devices[d].params.required) lost.push_back(devices[d].name);
     base_->adapter.setSensorLoss(lost, now - t0_);
-    base_->sim.advance(now - base_->last_s, now);
-    base_->last_s = now;
+    base_->sim->advanceTo(now);
   }
 
   void printEvents() {
@@ -146,6 +184,11 @@ class Run {
       s.data_wall_s = (last_data_s_ > first_data_s_ ? last_data_s_ : now) - t0_;
     }
     s.estop = base_ && base_->adapter.emergencyStopped();
+    if (loc_ && loc_->last()) {
+      s.confidence = loc_->last()->confidence;
+      s.localization_state = navigation::toString(loc_->last()->state);
+    }
+    if (nav_) s.navigation = nav_->statusText();
     return s;
   }
 
@@ -186,12 +229,21 @@ class Run {
       live["base"] = b;
     }
     j["live"] = live;
+    if (nav_) {
+      const Json nav = nav_->report();
+      j["navigation"] = nav;
+      common::writeFileAtomically(out_ + "/navigation.json", nav.dump() + "\n");
+      r.goals = nav_->goals().size();
+      r.goals_arrived = nav_->arrived();
+    }
     common::writeFileAtomically(out_ + "/report.json", j.dump() + "\n");
     r.report = j;
     char buf[120];
     std::snprintf(buf, sizeof buf, " | live %.1f s of data in %.1f s (%.2fx real time), recorded %zu", snap.data_span_s,
                   info.seconds, realTimeFactor(snap), recorder_ ? recorder_->records() : std::size_t{0});
     r.summary = session_->summary() + buf;
+    if (nav_) r.summary += " | navigation: " + std::to_string(r.goals_arrived) + " of " + std::to_string(r.goals) +
+                           " goal(s) reached";
     return r;
   }
 
@@ -203,8 +255,11 @@ class Run {
   std::unique_ptr<Recorder> recorder_;
   LiveSource* source_ = nullptr;
   std::unique_ptr<io::MeasurementStream> stream_;
-  std::unique_ptr<slam::MapSession> session_;
   std::unique_ptr<Base> base_;
+  std::unique_ptr<slam::MapSession> session_;
+  LiveLocalization* loc_ = nullptr;
+  std::unique_ptr<LiveNavigation> nav_;
+  double next_nav_s_ = 0;
   StatusLine status_;
   std::vector<std::size_t> events_seen_;
   double first_data_s_ = -1, first_stamp_s_ = 0, last_stamp_s_ = 0, last_data_s_ = -1;

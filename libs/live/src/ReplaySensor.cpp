@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "SimDevices.h"
 #include "slamnav/common/Error.h"
 
 namespace slamnav::live {
@@ -15,7 +16,11 @@ IMPLEMENTS_GENERIC_SENSOR(CSlamnavReplaySensor, slamnav::live)
 
 void registerSlamnavDrivers() {
   static std::once_flag once;
-  std::call_once(once, [] { CSlamnavReplaySensor::doRegister(); });
+  std::call_once(once, [] {
+    CSlamnavReplaySensor::doRegister();
+    CSlamnavSimLidar::doRegister();
+    CSlamnavSimOdometry::doRegister();
+  });
 }
 
 void CSlamnavReplaySensor::loadConfig_sensorSpecific(const mrpt::config::CConfigFileBase& cfg,

@@ -1,5 +1,7 @@
 #include "slamnav/live/SimBase.h"
 
+#include <map>
+
 namespace slamnav::live {
 
 namespace {
@@ -7,6 +9,15 @@ sim::OdometryNoiseParams noNoise() {
   sim::OdometryNoiseParams n;
   n.xy_std_per_m = n.yaw_std_deg_per_m = n.yaw_std_per_rad = 0;
   return n;
+}
+
+struct Registry {
+  std::mutex mutex;
+  std::map<std::string, std::shared_ptr<SimBase>> bases;
+};
+Registry& registry() {
+  static Registry r;
+  return r;
 }
 }  // namespace
 
@@ -34,6 +45,20 @@ void SimBase::advance(double dt, double now_s) {
   std::lock_guard<std::mutex> lock(mutex_);
   robot_.step(dt);
   now_s_ = now_s;
+  started_ = true;
+}
+
+void SimBase::advanceTo(double now_s) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (started_ && now_s > now_s_) robot_.step(now_s - now_s_);
+  if (!started_ || now_s > now_s_) now_s_ = now_s;
+  started_ = true;
+}
+
+SimBase::Truth SimBase::truthAt(double now_s) {
+  advanceTo(now_s);
+  std::lock_guard<std::mutex> lock(mutex_);
+  return {robot_.T_world_base(), robot_.v(), robot_.w()};
 }
 
 int SimBase::stops() const {
@@ -47,6 +72,20 @@ int SimBase::emergencyStops() const {
 double SimBase::commandedV() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return robot_.commandedV();
+}
+
+void registerSimBase(const std::string& name, std::shared_ptr<SimBase> base) {
+  std::lock_guard<std::mutex> lock(registry().mutex);
+  registry().bases[name] = std::move(base);
+}
+void unregisterSimBase(const std::string& name) {
+  std::lock_guard<std::mutex> lock(registry().mutex);
+  registry().bases.erase(name);
+}
+std::shared_ptr<SimBase> findSimBase(const std::string& name) {
+  std::lock_guard<std::mutex> lock(registry().mutex);
+  const auto it = registry().bases.find(name);
+  return it == registry().bases.end() ? nullptr : it->second;
 }
 
 }  // namespace slamnav::live

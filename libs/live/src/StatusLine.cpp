@@ -31,6 +31,8 @@ std::string StatusLine::update(const LiveSnapshot& s) {
     std::snprintf(buf, sizeof buf, "  conf %.2f", s.confidence);
     line += buf;
   }
+  if (!s.localization_state.empty()) line += " " + s.localization_state;
+  if (!s.navigation.empty()) line += "  " + s.navigation;
   if (s.estop) line += "  E-STOP";
   last_wall_s_ = s.wall_s;
   return line;

@@ -82,7 +82,10 @@ std::string writeIni(const std::string& name, const std::string& text) {
   return p;
 }
 
-std::string replayIni() { return slurp(kSrc + "/ini/live-replay.ini"); }
+// A copy in TMPDIR: the navigator's INI it names (relative to ini/) made absolute.
+std::string replayIni() {
+  return setKey(slurp(kSrc + "/ini/live-replay.ini"), "live", "navigation_config", kSrc + "/ini/navigate.ini");
+}
 
 struct Pose {
   double t, x, y, yaw;

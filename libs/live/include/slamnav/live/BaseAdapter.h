@@ -30,6 +30,7 @@ struct BaseParams {
   std::string type = "none";
   int watchdog_ms = 500;
   bool estop_on_sensor_loss = true;
+  double sim_start_x_m = 0, sim_start_y_m = 0, sim_start_yaw_deg = 0;  ///< true start pose of type = sim
 
   template <class V>
   void visit(V& v) {
@@ -39,6 +40,9 @@ struct BaseParams {
             config::between(1, 60000));
     v.field("estop_on_sensor_loss", estop_on_sensor_loss,
             "stop the base and refuse commands while a required device is lost ([live] sensor_timeout_ms)");
+    v.field("sim_start_x_m", sim_start_x_m, "type = sim: true start position x in the simulated world");
+    v.field("sim_start_y_m", sim_start_y_m, "type = sim: true start position y in the simulated world");
+    v.field("sim_start_yaw_deg", sim_start_yaw_deg, "type = sim: true start heading");
   }
   void validate() const {}
 };

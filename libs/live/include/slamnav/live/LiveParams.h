@@ -21,6 +21,9 @@ struct LiveParams {
   std::string clock_jump_policy = "rebase";
   double clock_backward_tolerance_s = 0.5;
   double clock_forward_tolerance_s = 5.0;
+  std::string navigation_config;  ///< INI of the navigator and localizer sections (relative to this INI)
+  double goal_tolerance_m = 0.3;
+  double goal_yaw_tolerance_deg = 10.0;
 
   template <class V>
   void visit(V& v) {
@@ -52,6 +55,12 @@ struct LiveParams {
             "a device stamp step exceeding the elapsed host time by this is a forward clock jump (devices "
             "with a real-time clock only)",
             config::positive());
+    v.field("navigation_config", navigation_config,
+            "INI with the navigator and [localizer] sections (slamnav navigate's, e.g. navigate.ini; relative to "
+            "this file) used with --map / --goal; empty = none");
+    v.field("goal_tolerance_m", goal_tolerance_m, "a --goal is reached within this distance", config::positive());
+    v.field("goal_yaw_tolerance_deg", goal_yaw_tolerance_deg, "and, when it has a heading, within this angle",
+            config::between(0.1, 180));
   }
   void validate() const {}
 };

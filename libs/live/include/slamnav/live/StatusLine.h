@@ -1,7 +1,8 @@
 // The live status line: per-device rate (from the counts between two
 // snapshots), dropped observations, device state when not working, the
 // real-time factor (sensor time delivered per wall second), merge latency,
-// frames mapped and the emergency-stop flag. Pure: snapshots in, text out.
+// frames mapped, localization confidence and state, navigation progress and
+// the emergency-stop flag. Pure: snapshots in, text out.
 #pragma once
 
 #include <string>
@@ -22,6 +23,8 @@ struct LiveSnapshot {
   MergeStats merge;
   bool estop = false;
   double confidence = -1;         ///< localization confidence in [0, 1]; < 0: not localizing
+  std::string localization_state;  ///< tracking / degraded / lost (empty: not localizing)
+  std::string navigation;          ///< navigator progress (empty: not navigating)
 };
 
 double realTimeFactor(const LiveSnapshot& s);
