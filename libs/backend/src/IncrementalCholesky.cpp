@@ -280,7 +280,8 @@ std::vector<int> IncrementalCholesky::backSubstitute(std::vector<Eigen::VectorXd
       subtractProduct(rhs, c.val.data() + c.off[r], ld, dim_[c.rows[r]], dj, delta[c.rows[r]], true);
     L.topRows(dj).triangularView<Eigen::Lower>().transpose().solveInPlace(rhs);
     const Vec& d = rhs;
-    const bool propagate = is_dirty_[j] || delta[j].size() != dj || (d - delta[j]).cwiseAbs().maxCoeff() > wildfire;
+    // A descendant's Δ depends on the Δ of its rows, not on their L columns: propagate only a change of Δ_j.
+    const bool propagate = delta[j].size() != dj || (d - delta[j]).cwiseAbs().maxCoeff() > wildfire;
     delta[j] = d;
     solved.push_back(j);
     if (!propagate) continue;

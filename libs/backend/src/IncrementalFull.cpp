@@ -6,10 +6,9 @@
 namespace slamnav::backend {
 
 
-std::size_t IncrementalOptimizer::relinearize(bool all) {
-  std::vector<bool> moved(lin_.size(), all);
-  for (std::size_t v = 0; v < lin_.size(); ++v) {
-    if (!all && (delta_[v].size() == 0 || delta_[v].cwiseAbs().maxCoeff() <= params_.relinearize_threshold)) continue;
+std::size_t IncrementalOptimizer::relinearize(bool slice) {
+  std::vector<bool> moved(lin_.size(), false);
+  for (int v : selectRelinearization(slice, false)) {
     moved[v] = true;
     lin_[v] = graph_.variables()[v];
     delta_[v].setZero();
@@ -55,8 +54,7 @@ UpdateResult IncrementalOptimizer::updateFull(Before& before) {
   UpdateResult result;
   if (placeLeaves(before)) return result;
   result.solved = true;
-  const bool all = params_.full_relinearize_every > 0 && (++solves_ % params_.full_relinearize_every) == 0;
-  result.relinearized = relinearize(all);
+  result.relinearized = relinearize(params_.full_relinearize_every > 0);
   for (int it = 0; it < params_.max_iterations_per_update; ++it) {
     if (it > 0) {
       const std::size_t n = relinearize(false);

@@ -118,15 +118,17 @@ UpdateResult IncrementalOptimizer::update() {
   UpdateResult result;
   if (params_.factorization == "full") {
     result = updateFull(before);
-  } else if (!placeLeaves(before)) {
+  } else if (const bool nothing_new = first_new_factor_ == graph_.factors().size() && first_new_var_ == lin_.size();
+             !placeLeaves(before) || (nothing_new && hasPending())) {
+    // (pending re-linearisations wait for the next solve; an update() with nothing new works them off)
     result.solved = true;
-    const bool all = params_.full_relinearize_every > 0 && (++solves_ % params_.full_relinearize_every) == 0;
+    const bool slice = params_.full_relinearize_every > 0;
     for (int it = 0; it < params_.max_iterations_per_update; ++it) {
       std::size_t count = 0;
-      const std::vector<int> changed = relinearizePartial(all && it == 0, count);
+      const std::vector<int> changed = relinearizePartial(slice && it == 0, true, count);
       if (it > 0 && count == 0) break;
       result.relinearized += count;
-      if (!refactor(changed, all && it == 0)) {
+      if (!refactor(changed, false)) {
         result.failed = true;
         rebuild_ = true;
         for (std::size_t i = 0; i < before.vars.size(); ++i) graph_.setValue(before.vars[i], before.values[i]);
@@ -148,10 +150,32 @@ UpdateResult IncrementalOptimizer::update() {
         graph_.variables()[before.vars[i]].distance(before.values[i]) > params_.move_threshold)
       result.moved.push_back(graph_.variables()[before.vars[i]].key);
   for (std::size_t v = old_vars; v < graph_.variables().size(); ++v) result.moved.push_back(graph_.variables()[v].key);
+  for (int v : relinearized_log_) result.relinearized_variables.push_back(graph_.variables()[v].key);
+  relinearized_log_.clear();
+  if (params_.factorization != "full") {
+    ++stamp_;
+    for (const auto* list : {&deferred_, &candidates_})
+      for (int v : *list)
+        if (mark_[v] != stamp_ && overThreshold(v)) {
+          mark_[v] = stamp_;
+          result.pending.push_back(graph_.variables()[v].key);
+        }
+  }
   first_new_var_ = graph_.variables().size();
   first_new_factor_ = graph_.factors().size();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
+}
+
+bool IncrementalOptimizer::overThreshold(int v) const {
+  return delta_[v].size() > 0 && delta_[v].cwiseAbs().maxCoeff() > params_.relinearize_threshold;
+}
+
+bool IncrementalOptimizer::hasPending() const {
+  for (const auto* list : {&deferred_, &candidates_})
+    for (int v : *list)
+      if (overThreshold(v)) return true;
+  return false;
 }
 
 std::optional<MarginalCovariance> IncrementalOptimizer::marginalCovariance(const std::vector<Key>& keys) {
@@ -174,7 +198,7 @@ std::optional<MarginalCovariance> IncrementalOptimizer::marginalCovariance(const
   if (rebuild_ || chol_vars_ < lin_.size() || chol_factors_ < cache_.size()) {
     // Bring the new factors into the factor; the estimates follow at the next update().
     std::size_t count = 0;
-    if (!refactor(relinearizePartial(false, count), false)) {
+    if (!refactor(relinearizePartial(false, false, count), false)) {
       rebuild_ = true;
       return std::nullopt;
     }

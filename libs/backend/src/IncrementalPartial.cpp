@@ -9,11 +9,12 @@
 
 namespace slamnav::backend {
 
-/// Re-linearises the factors of variables whose Δ exceeds the threshold (all
-/// factors when `all`) and the new factors; returns the variables whose H
-/// column or gradient changed (the new ones included).
-std::vector<int> IncrementalOptimizer::relinearizePartial(bool all, std::size_t& count) {
+/// Re-linearises the factors of the variables selectRelinearization() picks
+/// and the new factors; returns the variables whose H column or gradient
+/// changed (the new ones included).
+std::vector<int> IncrementalOptimizer::relinearizePartial(bool slice, bool budget, std::size_t& count) {
   const std::size_t nv = lin_.size(), nf = cache_.size();
+  const std::vector<int> relin = selectRelinearization(slice, budget);
   std::vector<int> changed;
   ++stamp_;
   auto markVar = [&](int v) {
@@ -27,15 +28,6 @@ std::vector<int> IncrementalOptimizer::relinearizePartial(bool all, std::size_t&
     fmark_[f] = stamp_;
     factors.push_back(f);
   };
-  std::vector<int> relin;
-  if (all) {
-    for (std::size_t v = 0; v < nv; ++v) relin.push_back(static_cast<int>(v));
-  } else {
-    for (int v : candidates_)
-      if (delta_[v].size() > 0 && delta_[v].cwiseAbs().maxCoeff() > params_.relinearize_threshold) relin.push_back(v);
-  }
-  for (int v : candidates_) is_candidate_[v] = 0;
-  candidates_.clear();
   for (int v : relin) {
     lin_[v] = graph_.variables()[v];
     delta_[v].setZero();

@@ -39,7 +39,10 @@ void replay(const backend::PoseGraph& g, double cap_s, ReplayStats& s, AddVar ad
       addVar(v);
     }
     addEdge(f);
-    s.solves += step(k + 1 == order.size()) ? 1 : 0;
+    const bool solved = step(k + 1 == order.size());
+    s.solves += solved ? 1 : 0;
+    s.solved.push_back(solved ? 1 : 0);
+    s.span.push_back(top - *std::min_element(vars.begin(), vars.end()));
     s.update_s.push_back(since(t0));
     s.total_s += s.update_s.back();
     ++s.updates;
@@ -71,12 +74,35 @@ double ReplayStats::bucket_mean_ms(double from, double to) const {
          static_cast<double>(b - a);
 }
 
-ReplayStats replayIncremental(const backend::PoseGraph& g, const std::string& factorization, double cap_s) {
-  backend::IncrementalParams params;
-  params.factorization = factorization;
+namespace {
+template <class Value>
+double solvedBucketMean(const ReplayStats& s, double from, double to, Value value) {
+  const auto a = static_cast<std::size_t>(from * static_cast<double>(s.solved.size()));
+  const auto b = static_cast<std::size_t>(to * static_cast<double>(s.solved.size()));
+  double sum = 0;
+  std::size_t n = 0;
+  for (std::size_t k = a; k < b; ++k)
+    if (s.solved[k]) {
+      sum += value(k);
+      ++n;
+    }
+  return n ? sum / static_cast<double>(n) : 0;
+}
+}  // namespace
+
+double ReplayStats::bucket_columns(double from, double to) const {
+  if (columns.size() != solved.size()) return 0;
+  return solvedBucketMean(*this, from, to, [&](std::size_t k) { return columns[k]; });
+}
+double ReplayStats::bucket_span(double from, double to) const {
+  return solvedBucketMean(*this, from, to, [&](std::size_t k) { return static_cast<double>(span[k]); });
+}
+
+ReplayStats replayIncremental(const backend::PoseGraph& g, const backend::IncrementalParams& params,
+                              const std::string& label, double cap_s) {
   backend::IncrementalOptimizer opt(params);
   ReplayStats s;
-  s.contender = "incremental, factorization=" + factorization;
+  s.contender = label;
   replay(
       g, cap_s, s, [&](const backend::Variable& v) { opt.addVariable(v); },
       [&](std::size_t f) { opt.addFactor(g.factors()[f].factor, g.factors()[f].kernel); },
@@ -84,6 +110,7 @@ ReplayStats replayIncremental(const backend::PoseGraph& g, const std::string& fa
         const backend::UpdateResult r = opt.update();
         s.eliminated += static_cast<double>(r.eliminated);
         s.back_substituted += static_cast<double>(r.back_substituted);
+        s.columns.push_back(static_cast<double>(r.eliminated));
         return r.solved;
       });
   s.chi2 = s.finished ? opt.chi2() : 0;

@@ -74,18 +74,36 @@ struct ReplayRow {
   std::vector<bench::ReplayStats> contenders;
 };
 
+struct Contender {
+  std::string label;
+  backend::IncrementalParams params;
+};
+
+/// The incremental contenders, in table order; the first is the default the ratios refer to.
+std::vector<Contender> contenders() {
+  const backend::IncrementalParams d;
+  backend::IncrementalParams old = d, budget = d, full = d;
+  old.relinearize_threshold = 0.01;
+  budget.max_update_columns = 200;
+  full.factorization = "full";
+  return {{"partial (defaults)", d},
+          {"partial, relinearize_threshold=0.01", old},
+          {"partial, max_update_columns=200", budget},
+          {"full", full}};
+}
+
 ReplayRow replayFile(const std::string& path, int batch_every, double cap_s) {
   ReplayRow row;
   row.name = path.substr(path.find_last_of('/') + 1);
   const backend::GraphFile file = backend::loadGraphFile(path);
   row.batch_chi2 = backend::solvePoseGraph(file.graph, backend::InitParams{}, backend::OptimizerParams{}).result.final_chi2;
-  for (const char* mode : {"partial", "full"}) {
-    std::fprintf(stderr, "%s: incremental replay, factorization=%s...\n", row.name.c_str(), mode);
-    row.contenders.push_back(bench::replayIncremental(file.graph, mode, cap_s));
-    const auto& c = row.contenders.back();
+  for (const Contender& c : contenders()) {
+    std::fprintf(stderr, "%s: incremental replay, %s...\n", row.name.c_str(), c.label.c_str());
+    row.contenders.push_back(bench::replayIncremental(file.graph, c.params, c.label, cap_s));
+    const auto& r = row.contenders.back();
     std::fprintf(stderr, "  mean %.3f ms, p95 %.3f, max %.1f, columns/solve %.1f, back-substituted/solve %.1f\n",
-                 c.mean_ms(), c.percentile_ms(0.95), c.max_ms(), c.eliminated / std::max<double>(1, c.solves),
-                 c.back_substituted / std::max<double>(1, c.solves));
+                 r.mean_ms(), r.percentile_ms(0.95), r.max_ms(), r.eliminated / std::max<double>(1, r.solves),
+                 r.back_substituted / std::max<double>(1, r.solves));
     if (std::getenv("BENCH_PARTIAL_ONLY")) break;
   }
   std::fprintf(stderr, "%s: batch LM every %d updates...\n", row.name.c_str(), batch_every);
@@ -130,41 +148,56 @@ std::string table(const std::vector<Row>& rows, double cap, const std::string& c
 }
 
 std::string replayTable(const std::vector<ReplayRow>& rows, int batch_every, double cap_s, const std::string& cmd) {
+  const backend::IncrementalParams d;
   std::ostringstream o;
   o << "### Incremental mode: edge-by-edge replay\n\n"
     << "Reproduce: `" << cmd << "` (this table only: `BENCH_INCREMENTAL_ONLY=1 " << cmd << "`). "
     << "Each file's edges in the order a front end adds them (by their newest pose; City10000 lists all odometry "
        "first), the poses added just before their first edge (the first one fixed), "
-       "one update per edge; times are wall time of add + update, single thread. 'partial' = default "
-       "IncrementalParams (the Cholesky factor is kept; only changed columns and their elimination-tree ancestors "
-       "are re-eliminated, CAMD-ordered with the newest variables last; wildfire back-substitution); 'full' = the "
-       "same with factorization=full (H rebuilt and the whole system re-factorised every solving update, the "
-       "previous behaviour); 'batch/" << batch_every << "' = leaves placed by composition and a batch LM re-solve "
-       "from the current estimate every " << batch_every << " updates and after the last. first/last 20 % = mean "
-       "over the first and the last fifth of the updates (does the cost grow with the graph?). χ² vs batch = final "
-       "χ² against the batch optimum of the whole file. Contenders stop after " << fmt("%.0f", cap_s)
-    << " s of updates ('stopped').\n\n"
+       "one update per edge; times are wall time of add + update, single thread, all contenders in the same run. "
+       "'partial (defaults)' = default IncrementalParams: the Cholesky factor is kept and only changed columns and "
+       "their elimination-tree ancestors are re-eliminated (CAMD-ordered, newest variables last), wildfire "
+       "back-substitution (threshold " << fmt("%g", d.wildfire_threshold) << "), fluid re-linearisation of variables "
+       "whose Δ exceeds relinearize_threshold = " << fmt("%g", d.relinearize_threshold)
+    << " (GTSAM's default), and the periodic full re-linearisation spread over " << d.full_relinearize_every
+    << " solving updates (a slice of n/" << d.full_relinearize_every << " variables each). "
+       "'relinearize_threshold=0.01' = the previous default; 'max_update_columns=200' = re-linearisations that "
+       "would re-eliminate more than 200 columns wait for the next solve (the new factors' own columns are never "
+       "deferred); 'full' = H rebuilt and the whole system re-factorised every solving update (same "
+       "re-linearisation policy); 'batch LM every " << batch_every << "' = leaves placed by composition and a "
+       "batch LM re-solve from the current estimate every " << batch_every << " updates and after the last. "
+       "first/last 20 % = mean over the first and the last fifth of the updates; cols/solve = block columns "
+       "re-eliminated per solving update (first / last fifth); span = mean newest − oldest pose index of the edges "
+       "that caused a solve (first / last fifth). χ² vs batch = final χ² against the batch optimum of the whole file. "
+       "Contenders stop after " << fmt("%.0f", cap_s) << " s of updates ('stopped').\n\n"
     << "| file | contender | updates | solves | mean ms | p50 ms | p95 ms | max ms | total s | first 20 % ms | "
-       "last 20 % ms | final χ² | χ² vs batch |\n"
-    << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "last 20 % ms | cols/solve first / last | span first / last | final χ² | χ² vs batch |\n"
+    << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const ReplayRow& r : rows)
     for (const bench::ReplayStats& c : r.contenders) {
       o << "| " << r.name << " | " << c.contender << " | " << c.updates << (c.finished ? "" : " (stopped)") << " | "
         << c.solves << " | " << fmt("%.3f", c.mean_ms()) << " | " << fmt("%.3f", c.percentile_ms(0.5)) << " | "
         << fmt("%.3f", c.percentile_ms(0.95)) << " | " << fmt("%.1f", c.max_ms()) << " | " << fmt("%.2f", c.total_s)
         << " | " << fmt("%.3f", c.bucket_mean_ms(0, 0.2)) << " | " << fmt("%.3f", c.bucket_mean_ms(0.8, 1.0)) << " | ";
+      if (c.columns.empty()) o << "— | ";
+      else o << fmt("%.0f", c.bucket_columns(0, 0.2)) << " / " << fmt("%.0f", c.bucket_columns(0.8, 1.0)) << " | ";
+      o << fmt("%.0f", c.bucket_span(0, 0.2)) << " / " << fmt("%.0f", c.bucket_span(0.8, 1.0)) << " | ";
       if (c.finished)
         o << fmt("%.4f", c.chi2) << " | " << fmt("%+.4f", 100.0 * (c.chi2 / r.batch_chi2 - 1.0)) << " % |\n";
       else
         o << "— | — |\n";
     }
-  o << "\nRatios (full / partial): ";
+  o << "\nRatios to 'partial (defaults)' (mean / p95 / max; > 1: the default is faster):";
   for (const ReplayRow& r : rows) {
     const auto& p = r.contenders[0];
-    const auto& f = r.contenders[1];
-    o << r.name << " mean " << fmt("%.1f", f.mean_ms() / p.mean_ms()) << "×, p95 "
-      << fmt("%.1f", f.percentile_ms(0.95) / p.percentile_ms(0.95)) << "×, max " << fmt("%.1f", f.max_ms() / p.max_ms())
-      << "×" << (f.finished ? "" : " (full stopped early)") << "; ";
+    o << "\n- " << r.name << ":";
+    for (std::size_t k = 1; k < r.contenders.size(); ++k) {
+      const auto& c = r.contenders[k];
+      o << " " << c.contender << " " << fmt("%.2f", c.mean_ms() / p.mean_ms()) << "× / "
+        << fmt("%.2f", c.percentile_ms(0.95) / p.percentile_ms(0.95)) << "× / " << fmt("%.2f", c.max_ms() / p.max_ms())
+        << "×" << (c.finished ? "" : " (stopped early)") << ";";
+    }
+    o << " default last/first 20 % mean " << fmt("%.1f", p.bucket_mean_ms(0.8, 1.0) / p.bucket_mean_ms(0, 0.2)) << "×";
   }
   o << "\n";
   return o.str();
@@ -206,10 +239,17 @@ int main(int argc, char** argv) {
                  r.mrpt.seconds);
   }
   std::vector<ReplayRow> replays;
-  for (const char* f : {"m3500_2D", "intel", "city10000", "sphere2500"})
-    replays.push_back(replayFile(dir + f + ".g2o.gz", batch_every, replay_cap));
+  std::vector<std::string> replay_files = {"m3500_2D", "intel", "city10000", "sphere2500"};
+  if (const char* only = std::getenv("BENCH_REPLAY_FILES")) {  // e.g. "m3500_2D,intel" (profiling; table not written)
+    replay_files.clear();
+    std::stringstream list(only);
+    for (std::string f; std::getline(list, f, ',');) replay_files.push_back(f);
+  }
+  for (const auto& f : replay_files) replays.push_back(replayFile(dir + f + ".g2o.gz", batch_every, replay_cap));
   const std::string inc = replayTable(replays, batch_every, replay_cap, cmd);
-  if (incremental_only) {
+  if (std::getenv("BENCH_REPLAY_FILES")) {
+    std::fputs(inc.c_str(), stdout);
+  } else if (incremental_only) {
     std::fputs(inc.c_str(), stdout);
     common::replaceMarkedSection(out, "backend-incremental", inc);
   } else {

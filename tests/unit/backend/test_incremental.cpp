@@ -273,6 +273,121 @@ TEST(Incremental, BadFactorIsRejectedAndTheOptimiserStaysUsable) {
   EXPECT_NEAR(opt.variable(Key(1)).se2.x(), 1.0, 1e-12);
 }
 
+TEST(Incremental, SlicedFullRelinearisationKeepsTheBatchOptimum) {
+  IncrementalParams p = exactParams();
+  p.full_relinearize_every = 4;  // a quarter of the variables re-linearised on every solve, on top of the threshold
+  for (unsigned seed : {4u, 5u}) {
+    const PoseGraph g = noisyLoops2(60, seed);
+    IncrementalOptimizer opt(p);
+    std::size_t slices = 0;
+    replay(g, opt, [&](const UpdateResult& r) {
+      ASSERT_FALSE(r.failed);
+      slices += r.relinearized_variables.size();
+    });
+    EXPECT_GT(slices, 200u);
+    const OptimizeResult batch = optimize(g, OptimizerParams{});
+    EXPECT_NEAR(opt.chi2(), batch.final_chi2, 1e-7 * batch.final_chi2) << "seed " << seed;
+    EXPECT_LT(maxDistance(opt.graph(), batch.values), 1e-5) << "seed " << seed;
+  }
+}
+
+TEST(Incremental, DefaultModeEndsWithinATenthOfAPercentOfBatch) {
+  // GTSAM's relinearize_threshold (0.1), one Gauss-Newton step per update, wildfire, sliced full re-linearisation.
+  const IncrementalParams defaults;
+  EXPECT_DOUBLE_EQ(defaults.relinearize_threshold, 0.1);
+  for (unsigned seed : {6u, 7u}) {
+    const PoseGraph g = noisyLoops2(300, seed);
+    IncrementalOptimizer opt;
+    std::size_t solves = 0;
+    replay(g, opt, [&](const UpdateResult& r) {
+      ASSERT_FALSE(r.failed);
+      solves += r.solved ? 1 : 0;
+    });
+    EXPECT_GT(solves, 50u);
+    const OptimizeResult batch = optimize(g, OptimizerParams{});
+    EXPECT_NEAR(opt.chi2(), batch.final_chi2, 1e-3 * batch.final_chi2) << "seed " << seed;
+    EXPECT_LT(maxDistance(opt.graph(), batch.values), 0.02) << "seed " << seed;
+  }
+}
+
+TEST(Incremental, RelinearisationSlicesCoverEveryVariable) {
+  IncrementalParams p;
+  p.relinearize_threshold = 1e9;  // only the slices re-linearise
+  p.full_relinearize_every = 5;
+  p.wildfire_threshold = 0;
+  const PoseGraph g = noisyLoops2(60, 8);
+  IncrementalOptimizer opt(p);
+  replay(g, opt, [](const UpdateResult& r) { ASSERT_FALSE(r.failed); });
+  // With the graph no longer growing, `every` solves re-linearise every free variable exactly once.
+  std::vector<int> count(g.variables().size(), 0);
+  for (int s = 0; s < p.full_relinearize_every; ++s) {
+    opt.addFactor(g.factors().back().factor);  // a repeated loop closure forces a solve
+    const UpdateResult r = opt.update();
+    ASSERT_TRUE(r.solved);
+    EXPECT_LE(r.relinearized_variables.size(), (g.variables().size() + 4) / 5);
+    for (const Key& k : r.relinearized_variables) ++count[opt.graph().indexOf(k)];
+  }
+  EXPECT_EQ(count[0], 0);  // the fixed anchor has no Δ
+  for (std::size_t v = 1; v < count.size(); ++v) EXPECT_EQ(count[v], 1) << "variable " << v;
+}
+
+TEST(Incremental, MovedListsExactlyThePosesThatChanged) {
+  const PoseGraph g = noisyLoops2(80, 9);
+  IncrementalOptimizer opt;
+  int next = 0;
+  std::size_t solves = 0;
+  for (std::size_t f : onlineOrder(g)) {
+    const std::vector<Variable> before = opt.graph().variables();
+    const auto& vars = g.factorVariables(f);
+    for (; next <= *std::max_element(vars.begin(), vars.end()); ++next) opt.addVariable(g.variables()[next]);
+    opt.addFactor(g.factors()[f].factor);
+    const UpdateResult r = opt.update();
+    solves += r.solved ? 1 : 0;
+    std::vector<Key> expected;
+    for (std::size_t v = 0; v < opt.graph().variables().size(); ++v)
+      if (v >= before.size() || opt.graph().variables()[v].distance(before[v]) > IncrementalParams{}.move_threshold)
+        expected.push_back(opt.graph().variables()[v].key);
+    std::vector<Key> moved = r.moved;
+    std::sort(moved.begin(), moved.end());
+    std::sort(expected.begin(), expected.end());
+    ASSERT_EQ(moved, expected) << "update of factor " << f;
+  }
+  EXPECT_GT(solves, 10u);
+}
+
+TEST(Incremental, ColumnBudgetDefersRelinearisationAndDrainsToTheBatchOptimum) {
+  IncrementalParams unlimited_params = exactParams();
+  unlimited_params.max_iterations_per_update = 1;
+  IncrementalParams p = unlimited_params;
+  p.max_update_columns = 8;
+  const PoseGraph g = noisyLoops2(60, 10);
+  IncrementalOptimizer opt(p), unlimited(unlimited_params);
+  std::size_t pending = 0, budgeted_max = 0, unlimited_max = 0;
+  replay(g, unlimited, [&](const UpdateResult& r) { unlimited_max = std::max(unlimited_max, r.eliminated); });
+  replay(g, opt, [&](const UpdateResult& r) {
+    ASSERT_FALSE(r.failed);
+    pending += r.pending.size();
+    budgeted_max = std::max(budgeted_max, r.eliminated);
+    for (const Key& k : r.pending) ASSERT_GE(opt.graph().indexOf(k), 0);
+  });
+  EXPECT_GT(pending, 0u);
+  EXPECT_LT(budgeted_max, unlimited_max);  // the largest update got smaller
+  // Updates with nothing new work off what is pending, a budget's worth at a time.
+  UpdateResult r;
+  int drains = 0;
+  do {
+    r = opt.update();
+    ASSERT_FALSE(r.failed);
+    ASSERT_TRUE(r.solved);
+  } while (!r.pending.empty() && ++drains < 2000);
+  EXPECT_TRUE(r.pending.empty());
+  const OptimizeResult batch = optimize(g, OptimizerParams{});
+  EXPECT_NEAR(opt.chi2(), batch.final_chi2, 1e-6 * batch.final_chi2);
+  EXPECT_LT(maxDistance(opt.graph(), batch.values), 1e-4);
+  // With nothing pending and nothing new, update() does nothing.
+  EXPECT_FALSE(opt.update().solved);
+}
+
 TEST(Incremental, IncrementalKeysAreReadStrictly) {
   auto load = [](const std::string& text) {
     config::Loader l(config::IniFile::fromString(text, "t.ini"));
@@ -283,6 +398,8 @@ TEST(Incremental, IncrementalKeysAreReadStrictly) {
   EXPECT_DOUBLE_EQ(p.wildfire_threshold, 0.001);
   EXPECT_THROW(load("[incremental]\nfactorization = bayes_tree\n"), common::ConfigError);
   EXPECT_THROW(load("[incremental]\nwildfire_threshold = -1\n"), common::ConfigError);
+  EXPECT_EQ(load("[incremental]\nmax_update_columns = 200\n").max_update_columns, 200);
+  EXPECT_THROW(load("[incremental]\nmax_update_columns = -5\n"), common::ConfigError);
 }
 
 }  // namespace

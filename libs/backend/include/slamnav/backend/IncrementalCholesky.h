@@ -52,6 +52,8 @@ class IncrementalCholesky {
   void addEdge(int a, int b);
   std::size_t size() const { return dim_.size(); }
   bool held(int v) const { return held_[v]; }
+  /// Elimination-tree parent of v; -1 at a root or while v was never eliminated.
+  int parent(int v) const { return pos_[v] < 0 ? -1 : parent_[v]; }
 
   /// Re-eliminate the columns `changed` (H column or b changed; new variables
   /// are always included) and their ancestors; `last` are ordered after the

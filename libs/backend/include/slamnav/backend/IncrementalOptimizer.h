@@ -35,19 +35,21 @@
 namespace slamnav::backend {
 
 struct IncrementalParams {
-  double relinearize_threshold = 0.01;   ///< max |Δ| component (m or rad) before re-linearising a variable
-  int full_relinearize_every = 50;       ///< solve-updates between full re-linearisations (0: never)
+  double relinearize_threshold = 0.1;    ///< max |Δ| component (m or rad) before re-linearising a variable (GTSAM's default)
+  int full_relinearize_every = 50;       ///< a full re-linearisation spread over this many solving updates (0: never)
   int max_iterations_per_update = 1;     ///< Gauss–Newton steps per update (iSAM2 takes one)
   double move_threshold = 1e-4;          ///< a pose "moved" when it changed by more (m or rad)
   std::string linear_solver = "auto";   ///< factorization=full only
   std::string factorization = "partial"; ///< partial: re-eliminate only what changed; full: everything each solve
   double wildfire_threshold = 1e-4;      ///< back-substitution stops below this change of Δ (m or rad); 0: exact
+  int max_update_columns = 0;            ///< partial: re-linearisation beyond this many re-eliminated columns waits (0: no limit)
 
   template <class V>
   void visit(V& v) {
     v.field("relinearize_threshold", relinearize_threshold, "re-linearise a variable when |delta| exceeds (m/rad)",
             config::positive());
-    v.field("full_relinearize_every", full_relinearize_every, "updates between full re-linearisations, 0 = never",
+    v.field("full_relinearize_every", full_relinearize_every,
+            "a full re-linearisation spread over this many solving updates (a slice each), 0 = never",
             config::nonNegative());
     v.field("max_iterations_per_update", max_iterations_per_update, "Gauss-Newton steps per update",
             config::atLeast(1));
@@ -60,6 +62,9 @@ struct IncrementalParams {
             config::Choices{{"partial", "full"}});
     v.field("wildfire_threshold", wildfire_threshold,
             "back-substitution skips subtrees whose solution changes less than this (m/rad), 0 = exact",
+            config::nonNegative());
+    v.field("max_update_columns", max_update_columns,
+            "partial: re-linearisations that would re-eliminate more columns wait for later updates, 0 = no limit",
             config::nonNegative());
   }
   void validate() const {}
@@ -75,6 +80,11 @@ struct UpdateResult {
   std::size_t eliminated = 0;   ///< block columns re-eliminated (factorization = partial)
   std::size_t back_substituted = 0;  ///< variables whose Δ was recomputed (factorization = partial)
   bool failed = false;          ///< the linear system was singular; estimates unchanged
+  std::vector<Key> relinearized_variables;  ///< variables whose linearisation point was reset (threshold or slice)
+  /// Variables whose Δ exceeds relinearize_threshold and that wait for re-linearisation (moved by this
+  /// update, or deferred by max_update_columns; factorization = partial). The next solving update()
+  /// takes them first; an update() with nothing added solves while any are pending.
+  std::vector<Key> pending;
 };
 
 class IncrementalOptimizer {
@@ -109,8 +119,12 @@ class IncrementalOptimizer {
   bool placeLeaves(Before& before);
   void setEstimate(int v, const Variable& x, Before& before);
   void updateChi2(const std::vector<int>& vars);
+  std::vector<int> selectRelinearization(bool slice, bool budget);
+  std::size_t climb(int v);
+  bool overThreshold(int v) const;
+  bool hasPending() const;
   // factorization = partial
-  std::vector<int> relinearizePartial(bool all, std::size_t& count);
+  std::vector<int> relinearizePartial(bool slice, bool budget, std::size_t& count);
   bool refactor(const std::vector<int>& changed, bool all);
   bool mergeNewComponents();
   void rebuildCholesky();
@@ -118,7 +132,7 @@ class IncrementalOptimizer {
   void backSubstitute(Before& before, UpdateResult& result);
   // factorization = full (the previous behaviour)
   UpdateResult updateFull(Before& before);
-  std::size_t relinearize(bool all);
+  std::size_t relinearize(bool slice);
   bool solveStep(Before& before, UpdateResult& result);
   void linearizeFactor(std::size_t f);
 
@@ -132,7 +146,6 @@ class IncrementalOptimizer {
   double chi2_sum_ = 0;
   std::vector<std::vector<int>> var_factors_;
   std::size_t first_new_var_ = 0, first_new_factor_ = 0;  ///< added since the last update()
-  int solves_ = 0;
   std::unique_ptr<System> system_;    ///< full: Hessian + factorisation, rebuilt on structural change
   // partial
   std::unique_ptr<IncrementalCholesky> chol_;
@@ -141,6 +154,11 @@ class IncrementalOptimizer {
   Components components_;
   std::vector<int> candidates_;        ///< variables whose Δ changed since they were last re-linearised
   std::vector<char> is_candidate_;
+  std::vector<int> deferred_;          ///< over the threshold, left for later by max_update_columns
+  std::size_t slice_cursor_ = 0;       ///< next variable of the spread full re-linearisation
+  std::vector<int> cmark_, tentative_; ///< budget: columns already in this update's re-eliminated set
+  int cstamp_ = 0;
+  std::vector<int> relinearized_log_;  ///< variables re-linearised during the current update()
   std::vector<int> mark_;              ///< scratch stamps per variable / factor
   std::vector<int> fmark_;
   int stamp_ = 0;
