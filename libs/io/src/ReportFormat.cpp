@@ -5,7 +5,7 @@
 #include <map>
 #include <sstream>
 
-#include "JsonWriter.h"
+#include "slamnav/common/Json.h"
 #include "slamnav/io/ImuRateCheck.h"
 
 namespace slamnav::io {
@@ -54,39 +54,67 @@ void labelText(std::ostringstream& o, const LabelStats& s) {
     << fmt("%.3f", p.roll_deg) << " deg (" << (s.pose_from_ini ? "ini" : "log") << ")\n";
 }
 
-void labelJson(JsonWriter& j, const LabelStats& s) {
-  j.beginObject();
-  j.value("label", s.label).value("kind", sensorKindName(s.kind)).value("class", s.obs_class);
-  j.value("read", s.read).value("delivered", s.delivered).value("rate_hz", s.rateHz());
-  j.value("first_stamp_s", s.first_s).value("last_stamp_s", s.last_s).value("span_s", s.spanSeconds());
-  j.value("largest_gap_s", s.largest_gap_s).value("largest_gap_end_s", s.largest_gap_at_s);
-  j.beginObject("stamps").value("negative", s.negative).value("zero", s.zero);
-  j.value("non_increasing", s.non_increasing).value("gaps", s.gaps).value("dropped", s.dropped_stamp);
-  j.value("repaired", s.repaired_stamp).value("late", s.dropped_late).value("disabled", s.disabled).endObject();
+common::Json labelJson(const LabelStats& s) {
+  common::Json j = common::Json::object();
+  j["label"] = s.label;
+  j["kind"] = sensorKindName(s.kind);
+  j["class"] = s.obs_class;
+  j["read"] = s.read;
+  j["delivered"] = s.delivered;
+  j["rate_hz"] = s.rateHz();
+  j["first_stamp_s"] = s.first_s;
+  j["last_stamp_s"] = s.last_s;
+  j["span_s"] = s.spanSeconds();
+  j["largest_gap_s"] = s.largest_gap_s;
+  j["largest_gap_end_s"] = s.largest_gap_at_s;
+  common::Json& st = j["stamps"] = common::Json::object();
+  st["negative"] = s.negative;
+  st["zero"] = s.zero;
+  st["non_increasing"] = s.non_increasing;
+  st["gaps"] = s.gaps;
+  st["dropped"] = s.dropped_stamp;
+  st["repaired"] = s.repaired_stamp;
+  st["late"] = s.dropped_late;
+  st["disabled"] = s.disabled;
   if (hasPoints(s) && s.delivered > 0) {
-    j.value("min_points", s.min_points).value("max_points", s.max_points).value("mean_points", s.meanPoints());
-    j.value("invalid_values_filtered", s.invalid_values);
+    j["min_points"] = s.min_points;
+    j["max_points"] = s.max_points;
+    j["mean_points"] = s.meanPoints();
+    j["invalid_values_filtered"] = s.invalid_values;
   }
   if (s.kind == SensorKind::Scan2D && s.delivered > 0) {
-    j.value("fov_deg", s.fov_deg).value("aperture_deg", s.aperture_deg).value("resolution_deg", s.resolution_deg);
-    j.value("max_range_m", s.max_range_m).value("right_to_left", s.right_to_left);
-    j.value("valid_ray_fraction", s.validRayFraction());
+    j["fov_deg"] = s.fov_deg;
+    j["aperture_deg"] = s.aperture_deg;
+    j["resolution_deg"] = s.resolution_deg;
+    j["max_range_m"] = s.max_range_m;
+    j["right_to_left"] = s.right_to_left;
+    j["valid_ray_fraction"] = s.validRayFraction();
   }
   const PoseXyzYpr p = toXyzYpr(s.T_base_sensor);
-  j.beginObject("T_base_sensor").value("x_m", p.x_m).value("y_m", p.y_m).value("z_m", p.z_m);
-  j.value("yaw_deg", p.yaw_deg).value("pitch_deg", p.pitch_deg).value("roll_deg", p.roll_deg);
-  j.value("source", s.pose_from_ini ? "ini" : "log").endObject();
-  j.endObject();
+  common::Json& T = j["T_base_sensor"] = common::Json::object();
+  T["x_m"] = p.x_m;
+  T["y_m"] = p.y_m;
+  T["z_m"] = p.z_m;
+  T["yaw_deg"] = p.yaw_deg;
+  T["pitch_deg"] = p.pitch_deg;
+  T["roll_deg"] = p.roll_deg;
+  T["source"] = s.pose_from_ini ? "ini" : "log";
+  return j;
 }
 
-void issuesJson(JsonWriter& j, const StreamReport& r) {
-  j.value("stamp_issue_count", r.issue_count);
-  j.beginArray("stamp_issues");
+void issuesJson(common::Json& j, const StreamReport& r) {
+  j["stamp_issue_count"] = r.issue_count;
+  common::Json& a = j["stamp_issues"] = common::Json::array();
   for (const auto& i : r.issues) {
-    j.beginObject().value("type", stampIssueName(i.type)).value("label", i.label).value("record", i.record);
-    j.value("stamp_s", i.stamp_s).value("previous_s", i.previous_s).value("action", i.action).endObject();
+    common::Json e = common::Json::object();
+    e["type"] = stampIssueName(i.type);
+    e["label"] = i.label;
+    e["record"] = i.record;
+    e["stamp_s"] = i.stamp_s;
+    e["previous_s"] = i.previous_s;
+    e["action"] = i.action;
+    a.push(std::move(e));
   }
-  j.endArray();
 }
 
 std::map<std::string, std::size_t> deliveredByKind(const StreamReport& r) {
@@ -143,31 +171,41 @@ std::string reportToText(const StreamReport& r) {
 }
 
 std::string reportToJson(const StreamReport& r) {
-  JsonWriter j;
-  j.beginObject().value("file", r.file).value("format", r.format).value("records", r.records);
-  j.value("delivered", r.delivered()).value("complete", r.complete).value("stop_reason", r.stop_reason);
-  j.beginObject("delivered_by_kind");
-  for (const auto& [kind, n] : deliveredByKind(r)) j.value(kind.c_str(), n);
-  j.endObject().beginArray("sensors");
-  for (const auto& s : r.labels) labelJson(j, s);
-  j.endArray();
-  j.beginObject("other_classes");
-  for (const auto& [c, n] : r.other_classes) j.value(c.c_str(), n);
-  j.endObject().beginObject("unknown_carmen_lines");
-  for (const auto& [t, n] : r.unknown_lines) j.value(t.c_str(), n);
-  j.endObject().value("malformed_lines_skipped", r.malformed_lines_skipped);
-  j.value("inferred_action_stamps", r.inferred_action_stamps);
-  j.beginObject("imu_association").value("queries", r.imu.queries).value("bracketed", r.imu.bracketed);
-  j.value("missing_before", r.imu.missing_before).value("missing_after", r.imu.missing_after).endObject();
-  j.beginArray("imu_rate_checks");
+  common::Json j = common::Json::object();
+  j["file"] = r.file;
+  j["format"] = r.format;
+  j["records"] = r.records;
+  j["delivered"] = r.delivered();
+  j["complete"] = r.complete;
+  j["stop_reason"] = r.stop_reason;
+  common::Json& by_kind = j["delivered_by_kind"] = common::Json::object();
+  for (const auto& [kind, n] : deliveredByKind(r)) by_kind[kind] = n;
+  common::Json& sensors = j["sensors"] = common::Json::array();
+  for (const auto& s : r.labels) sensors.push(labelJson(s));
+  common::Json& other = j["other_classes"] = common::Json::object();
+  for (const auto& [c, n] : r.other_classes) other[c] = n;
+  common::Json& unknown = j["unknown_carmen_lines"] = common::Json::object();
+  for (const auto& [t, n] : r.unknown_lines) unknown[t] = n;
+  j["malformed_lines_skipped"] = r.malformed_lines_skipped;
+  j["inferred_action_stamps"] = r.inferred_action_stamps;
+  common::Json& imu = j["imu_association"] = common::Json::object();
+  imu["queries"] = r.imu.queries;
+  imu["bracketed"] = r.imu.bracketed;
+  imu["missing_before"] = r.imu.missing_before;
+  imu["missing_after"] = r.imu.missing_after;
+  common::Json& checks = j["imu_rate_checks"] = common::Json::array();
   for (const auto& c : checkImuRates(r)) {
-    j.beginObject().value("imu", c.imu_label).value("lidar", c.lidar_label).value("imu_hz", c.imu_hz);
-    j.value("lidar_hz", c.lidar_hz).value("ok", c.ok).value("message", c.message).endObject();
+    common::Json e = common::Json::object();
+    e["imu"] = c.imu_label;
+    e["lidar"] = c.lidar_label;
+    e["imu_hz"] = c.imu_hz;
+    e["lidar_hz"] = c.lidar_hz;
+    e["ok"] = c.ok;
+    e["message"] = c.message;
+    checks.push(std::move(e));
   }
-  j.endArray();
   issuesJson(j, r);
-  j.endObject();
-  return j.str() + "\n";
+  return j.dump() + "\n";
 }
 
 }  // namespace slamnav::io
