@@ -1,5 +1,7 @@
 #include "ObservationAdapter.h"
 
+#include "slamnav/io/Vlp16Decoder.h"
+
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/obs/CObservation3DRangeScan.h>
 #include <mrpt/obs/CObservationGPS.h>
@@ -66,7 +68,10 @@ mrpt::poses::CPose3D toCPose3D(const Eigen::Isometry3d& T) {
 std::size_t pointCount(CObservation& obs) {
   if (auto* s = dynamic_cast<CObservation2DRangeScan*>(&obs)) return s->getScanSize();
   if (auto* v = dynamic_cast<CObservationVelodyneScan*>(&obs)) {
-    if (v->point_cloud.size() == 0 && !v->scan_packets.empty()) v->generatePointCloud();
+    // Returns in the packets, counted without decoding (the sweep is decoded
+    // once, by its consumer: timedCloudInSensorFrame).
+    if (v->point_cloud.size() == 0 && !v->scan_packets.empty())
+      return vlp16ReturnCount(reinterpret_cast<const std::uint8_t*>(v->scan_packets.data()), v->scan_packets.size());
     return v->point_cloud.size();
   }
   if (auto* p = dynamic_cast<CObservationPointCloud*>(&obs)) return p->pointcloud ? p->pointcloud->size() : 0;

@@ -17,22 +17,11 @@ void put16(std::uint8_t* p, std::uint16_t v) {  // little endian, as on the wire
   p[1] = std::uint8_t(v >> 8);
 }
 
-// Unit direction of a corrected azimuth as MRPT's decoder computes it: its
-// sin/cos table spans [-pi, pi] in 36000 steps of 2 pi / 35999, indexed by
-// (azimuth + 18000) % 36000; x = xy cos, y = -xy sin (azimuth runs clockwise).
-Eigen::Vector2d decoderAzimuth(int azimuth_units) {
-  const int i = (azimuth_units + kRotationUnits / 2) % kRotationUnits;
-  const double ang = -M_PI + i * (2 * M_PI / (kRotationUnits - 1));
-  return {double(float(std::cos(ang))), -double(float(std::sin(ang)))};
-}
-
-// MRPT's azimuth interpolation inside a block, with its float timing constants
-// and its rounding (SSE2 cvtsd: round half to even), so ties decode as written.
-int decoderAzimuthAdjustment(int block, int channel, int firing, int median_diff) {
-  const float kBlock = 110.592f, kChannel = 2.304f, kFiring = 55.296f;
-  auto stamp = [&](int b, int c, int f) { return double(b * kBlock + c * kChannel + f * kFiring); };
-  const double t = stamp(block, channel, firing), t0 = stamp(block, 0, 0), t1 = stamp(block + 1, 0, 0);
-  return int(std::nearbyint(median_diff * ((t - t0) / (t1 - t0))));
+// Unit direction (cos a, -sin a) of an azimuth in 0.01 deg units (it runs
+// clockwise seen from above; MRPT's sensor frame has y = -sin).
+Eigen::Vector2d azimuthDirection(double azimuth_units) {
+  const double a = azimuth_units * (2 * M_PI / kRotationUnits);
+  return {std::cos(a), -std::sin(a)};
 }
 }  // namespace
 
@@ -87,11 +76,13 @@ Vlp16Packet Vlp16Simulator::packet(std::size_t k, const World& world, const Traj
     const double turns = t_s * p_.rate_hz;
     rot[b] = int(std::llround((turns - std::floor(turns)) * kRotationUnits)) % kRotationUnits;
   }
-  // 2. The decoder interpolates channel azimuths with this packet's median block step.
-  int diffs[kBlocks - 1];
-  for (int b = 0; b + 1 < kBlocks; ++b) diffs[b] = (kRotationUnits + rot[b + 1] - rot[b]) % kRotationUnits;
-  std::nth_element(diffs, diffs + kBlocks / 2, diffs + kBlocks - 1);
-  const int median_diff = diffs[kBlocks / 2];
+  // 2. A channel's azimuth is what a decoder interpolates (VLP-16 manual §9.6,
+  // libs/io Vlp16Decoder.h): the block's azimuth plus its step to the next block
+  // (the last block: the previous step) times the channel's share of the block.
+  int steps[kBlocks];
+  for (int b = 0; b < kBlocks; ++b)
+    steps[b] = b + 1 < kBlocks ? (kRotationUnits + rot[b + 1] - rot[b]) % kRotationUnits
+                               : (kRotationUnits + rot[b] - rot[b - 1]) % kRotationUnits;
   // 3. Sensor poses at the block starts (and one past), interpolated per channel.
   Eigen::Isometry3d T_w_l[kBlocks + 1];
   for (int b = 0; b <= kBlocks; ++b) T_w_l[b] = traj.pose((t_pkt_us + b * kBlockPeriod_us) * 1e-6) * T_base_lidar_;
@@ -104,15 +95,12 @@ Vlp16Packet Vlp16Simulator::packet(std::size_t k, const World& world, const Traj
       for (int c = 0; c < kChannels; ++c) {
         const double dt_us = f * kFiringPeriod_us + c * kChannelPeriod_us;
         const double a = dt_us / kBlockPeriod_us;
-        const int az = (rot[b] + decoderAzimuthAdjustment(b, c, f, median_diff)) % kRotationUnits;
         const LaserCalib& lc = calib_[c];
-        const Eigen::Vector2d h = decoderAzimuth(az);  // (cos, -sin) of the decoder's angle
-        const double cv = float(std::cos(lc.vertical_rad)), sv = float(std::sin(lc.vertical_rad));
-        // Decoder: p = d * (cv cos, -cv sin, sv) + (vo sv cos + ho sin, ho cos - vo sv sin, vo).
+        const Eigen::Vector2d h = azimuthDirection(rot[b] + steps[b] * a);  // (cos, -sin)
+        const double cv = std::cos(lc.vertical_rad), sv = std::sin(lc.vertical_rad);
+        // Decoder: p = d * (cv cos, -cv sin, sv) + (ho sin, ho cos, vo).
         const Eigen::Vector3d dir(cv * h.x(), cv * h.y(), sv);
-        const Eigen::Vector3d org(lc.vertical_offset_m * sv * h.x() - lc.horizontal_offset_m * h.y(),
-                                  lc.horizontal_offset_m * h.x() + lc.vertical_offset_m * sv * h.y(),
-                                  lc.vertical_offset_m);
+        const Eigen::Vector3d org(-lc.horizontal_offset_m * h.y(), lc.horizontal_offset_m * h.x(), lc.vertical_offset_m);
         Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
         T.linear() = q0.slerp(a, q1).toRotationMatrix();
         T.translation() = (1 - a) * T_w_l[b].translation() + a * T_w_l[b + 1].translation();

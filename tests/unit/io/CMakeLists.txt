@@ -4,6 +4,6 @@ slamnav_add_test(unit_io
   DEPS slamnav::io slamnav::config mrpt::obs mrpt::poses
   LABELS unit)
 slamnav_add_test(unit_io3d
-  SOURCES test_io3d.cpp
-  DEPS slamnav::io slamnav::config mrpt::obs
+  SOURCES test_io3d.cpp test_vlp16_decoder.cpp
+  DEPS slamnav::io slamnav::config slamnav::common mrpt::obs
   LABELS unit)

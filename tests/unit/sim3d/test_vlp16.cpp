@@ -1,7 +1,8 @@
-// VLP-16 packets decoded by MRPT's own CObservationVelodyneScan::generatePointCloud
-// (built-in VLP-16 calibration) give back points on the world's surfaces:
-// within millimetres for a static sensor, within the intra-packet motion for a
-// moving one, and far off when the motion during the sweep is ignored.
+// VLP-16 packets decoded by our decoder (libs/io Vlp16Decoder.h, both firings,
+// exact firing times) give back the simulator's ray hits: within the 2 mm range
+// resolution for a static sensor and for a moving one (each point placed with
+// the true pose at its decoded firing time), far off when the motion during the
+// sweep is ignored. MRPT 2.5.8's own decoder reads half of the returns.
 #include <gtest/gtest.h>
 
 #include <mrpt/obs/CObservationVelodyneScan.h>
@@ -10,6 +11,7 @@
 #include <cstring>
 #include <set>
 
+#include "slamnav/io/Vlp16Decoder.h"
 #include "slamnav/sim3d/Vlp16.h"
 
 using namespace slamnav::sim3d;
@@ -61,6 +63,14 @@ std::size_t firstFiringReturns(const Vlp16Sweep& sw) {
   return n;
 }
 
+// Our decoder with the calibration the simulator uses (MRPT's built-in VLP16 table).
+slamnav::io::Vlp16Points decodeOurs(const Vlp16Sweep& sw) {
+  std::vector<slamnav::io::Vlp16Laser> calib;
+  for (const LaserCalib& l : vlp16Calibration())
+    calib.push_back({l.vertical_rad, l.vertical_offset_m, l.horizontal_offset_m, l.distance_correction_m, 0.0});
+  return slamnav::io::decodeVlp16(sw.packets[0].data(), sw.packets.size(), calib, {1.0, 100.0});
+}
+
 LidarParams noiseFree() {
   LidarParams p;
   p.range_noise_m = 0;
@@ -96,27 +106,32 @@ TEST(Vlp16, StaticSweepDecodesOntoTheSurfaces) {
   const Trajectory traj(tp);  // at rest for static_start_s
   const Vlp16Simulator lidar(noiseFree(), 1);
   const Vlp16Sweep sw = lidar.sweep(3, room(), traj, 1700000000.0);
-  const CObservationVelodyneScan obs = decode(sw, 1700000000.0);
-  const auto& pc = obs.point_cloud;
-  EXPECT_EQ(pc.size(), firstFiringReturns(sw));
-  EXPECT_GT(sw.returns, 1.9 * pc.size());  // both firings are in the packets
-  ASSERT_GT(pc.size(), 9000u);
+  const auto ours = decodeOurs(sw);
+  EXPECT_EQ(std::size_t(ours.xyz.cols()), sw.returns);  // every return written, both firings
+  ASSERT_GT(ours.xyz.cols(), 18000);
   const Eigen::Isometry3d T_w_l = traj.pose(sw.stamp_s) * poseFromVector(noiseFree().pose_on_base);
   std::set<int> rings;
   double worst = 0;
-  for (std::size_t i = 0; i < pc.size(); ++i) {
-    const Eigen::Vector3d p = T_w_l * Eigen::Vector3d(pc.x[i], pc.y[i], pc.z[i]);
-    worst = std::max(worst, surfaceDistance(p));
-    rings.insert(pc.laser_id[i]);
+  for (Eigen::Index i = 0; i < ours.xyz.cols(); ++i) {
+    worst = std::max(worst, surfaceDistance(T_w_l * ours.xyz.col(i).cast<double>()));
+    rings.insert(ours.ring[std::size_t(i)]);
   }
-  EXPECT_LT(worst, 0.004);  // 2 mm range quantisation + float decoding
+  EXPECT_LT(worst, 0.0015);  // 2 mm range units (1 mm rounding) + float decoding
   EXPECT_EQ(rings.size(), 16u);
-  // Per-point stamps (per packet in MRPT 2.5.8) span the sweep.
-  const auto [lo, hi] = std::minmax_element(pc.timestamp.begin(), pc.timestamp.end());
-  EXPECT_NEAR(mrpt::system::timeDifference(*lo, *hi), 0.0987, 0.002);
+  // Exact firing times span the sweep: 75-76 packets of 1.327 ms.
+  EXPECT_NEAR(ours.time_s.back() - ours.time_s.front(), sw.packets.size() * 1.327104e-3 - 20.736e-6, 1e-5);  // last: block 11, firing 1, channel 15
+  // MRPT 2.5.8: the first firing sequence of each block only, within its table's 0.01 deg.
+  const CObservationVelodyneScan obs = decode(sw, 1700000000.0);
+  const auto& pc = obs.point_cloud;
+  EXPECT_EQ(pc.size(), firstFiringReturns(sw));
+  EXPECT_GT(sw.returns, 1.9 * pc.size());
+  double worst_mrpt = 0;
+  for (std::size_t i = 0; i < pc.size(); ++i)
+    worst_mrpt = std::max(worst_mrpt, surfaceDistance(T_w_l * Eigen::Vector3d(pc.x[i], pc.y[i], pc.z[i])));
+  EXPECT_LT(worst_mrpt, 0.012);  // <= 1.75e-4 rad at <= 55 m
 }
 
-TEST(Vlp16, MovingSweepCarriesMotionDistortion) {
+TEST(Vlp16, MovingSweepDecodesOntoTheRayHitsAtTheFiringTimes) {
   TrajectoryParams tp;
   tp.start = {-10, -10, 0};
   tp.segments = "straight 5; left 90 10; straight 30";
@@ -128,23 +143,22 @@ TEST(Vlp16, MovingSweepCarriesMotionDistortion) {
   const double epoch = 1700000000.0;
   const Vlp16Sweep sw = lidar.sweep(10, room(), traj, epoch);  // t = 1.0 .. 1.1 s: 8 m/s in the turn
   ASSERT_GT(traj.speed(sw.stamp_s), 7.9);
-  const CObservationVelodyneScan obs = decode(sw, epoch);
-  const auto& pc = obs.point_cloud;
-  ASSERT_GT(pc.size(), 9000u);
+  const auto ours = decodeOurs(sw);
+  ASSERT_GT(ours.xyz.cols(), 18000);
   const Eigen::Isometry3d T_b_l = poseFromVector(noiseFree().pose_on_base);
   const Eigen::Isometry3d T_start = traj.pose(sw.stamp_s) * T_b_l;
   std::vector<double> with_time, without;
-  for (std::size_t i = 0; i < pc.size(); ++i) {
-    const double t = mrpt::Clock::toDouble(pc.timestamp[i]) - epoch;
-    const Eigen::Vector3d p(pc.x[i], pc.y[i], pc.z[i]);
+  for (Eigen::Index i = 0; i < ours.xyz.cols(); ++i) {
+    const double t = sw.stamp_s + ours.time_s[std::size_t(i)];
+    const Eigen::Vector3d p = ours.xyz.col(i).cast<double>();
     with_time.push_back(surfaceDistance(traj.pose(t) * T_b_l * p));
     without.push_back(surfaceDistance(T_start * p));
   }
   std::sort(with_time.begin(), with_time.end());
   std::sort(without.begin(), without.end());
-  // Per-packet stamps leave at most one packet (1.33 ms) of motion: 8 m/s and 0.8 rad/s at <= 40 m.
-  EXPECT_LT(with_time.back(), 0.06);
-  EXPECT_LT(with_time[with_time.size() / 2], 0.01);
+  // Exact per-firing times: the ray hits within the range resolution (the simulator
+  // interpolates the pose linearly within a 110 us block: sub-millimetre at 8 m/s).
+  EXPECT_LT(with_time.back(), 0.002);
   // Ignoring the motion during the sweep is visibly wrong (up to 0.8 m of travel).
   EXPECT_GT(without[without.size() * 9 / 10], 0.2);
 }

@@ -4,9 +4,11 @@
 // hour stamp, return mode 0x37 and model 0x22). Timing follows the VLP-16
 // manual: a firing sequence every 55.296 us, channels 2.304 us apart. Every
 // ray is cast at its own firing time from the moving sensor, so the sweep
-// carries true motion distortion. Ray directions are exactly those MRPT's
-// decoder (CObservationVelodyneScan::generatePointCloud, 2.5.8) reconstructs
-// from the packet, so decoded points lie on the world surfaces up to noise.
+// carries true motion distortion. Ray directions are exactly those a decoder
+// reconstructs from the packet with the manual's azimuth interpolation (libs/io
+// Vlp16Decoder.h), so decoded points lie on the world surfaces up to noise.
+// (MRPT 2.5.8's decoder is off by up to 0.01 deg: its sin/cos table steps by
+// 2 pi / 35999, and it reads only the first firing of each block.)
 #pragma once
 
 #include <array>
