@@ -45,10 +45,13 @@ struct TileBest {
 RelocalizationResult relocalize(const odometry::Points2& scan, const LocalizationMap& map, const LocalizerParams& p) {
   RelocalizationResult out;
   if (scan.size() < 10) return out.status = RelocalizationStatus::TooFewPoints, out;
-  // 1. Every tile of the free space: its best pose over all headings.
+  // 1. Every tile of the free space, every heading sector: its best pose; a
+  //    tile keeps its reloc_per_tile best distinct ones (the true pose is often
+  //    the runner-up of its tile: a symmetric room, a wall seen from both sides).
   odometry::WideSearchParams w;
   w.linear_window_m = 0.5 * p.reloc_tile_m;
-  w.angular_window_deg = 180;
+  const int sectors = std::max(1, p.reloc_heading_sectors);
+  w.angular_window_deg = 180.0 / sectors;
   w.resolution_m = p.reloc_resolution_m * p.reloc_heading_step_cells;  // sets the heading step only
   w.sigma_m = p.reloc_sigma_m;
   w.levels = p.reloc_levels;
@@ -58,12 +61,27 @@ RelocalizationResult relocalize(const odometry::Points2& scan, const Localizatio
   const odometry::LikelihoodGrid& grid = map.likelihood();
   std::vector<TileBest> best;
   const Eigen::Vector2d lo = map.freeMin(), hi = map.freeMax();
+  const auto distinct = [&](const TileBest& a, const TileBest& b) {
+    return (a.T.translation() - b.T.translation()).norm() >= 0.5 * p.reloc_ambiguity_m ||
+           std::abs(common::wrapAngle(a.T.yaw - b.T.yaw)) >= 30 * M_PI / 180;
+  };
   for (double y = lo.y() + 0.5 * p.reloc_tile_m; y < hi.y() + 0.5 * p.reloc_tile_m; y += p.reloc_tile_m)
     for (double x = lo.x() + 0.5 * p.reloc_tile_m; x < hi.x() + 0.5 * p.reloc_tile_m; x += p.reloc_tile_m) {
       ++out.tiles;
-      const odometry::WideSearchResult r = search.search(scan, grid, common::Pose2(x, y, 0));
-      out.nodes += r.nodes;
-      if (r.found && map.isFree(r.T_target_source.translation())) best.push_back({r.T_target_source, r.score});
+      std::vector<TileBest> tile;
+      for (int k = 0; k < sectors; ++k) {
+        const double yaw = sectors == 1 ? 0.0 : -M_PI + (k + 0.5) * 2 * M_PI / sectors;
+        const odometry::WideSearchResult r = search.search(scan, grid, common::Pose2(x, y, yaw));
+        out.nodes += r.nodes;
+        if (r.found && map.isFree(r.T_target_source.translation())) tile.push_back({r.T_target_source, r.score});
+      }
+      std::sort(tile.begin(), tile.end(), [](const TileBest& a, const TileBest& b) { return a.score > b.score; });
+      std::vector<TileBest> kept;
+      for (const TileBest& t : tile)
+        if (static_cast<int>(kept.size()) < p.reloc_per_tile &&
+            std::all_of(kept.begin(), kept.end(), [&](const TileBest& k) { return distinct(t, k); }))
+          kept.push_back(t);
+      best.insert(best.end(), kept.begin(), kept.end());
     }
   if (best.empty()) return out.status = RelocalizationStatus::NoCandidate, out;
   // 2. The best tiles refined by ICP and scored like tracking.

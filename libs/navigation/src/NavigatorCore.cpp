@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "slamnav/control/CollisionChecker.h"
 #include "slamnav/control/RotateInPlace.h"
+#include "slamnav/control/critics/GoalDistanceCritic.h"
 #include "slamnav/navigation/PseudoScan.h"
 #include "slamnav/planning/CostmapWindow.h"
 #include "slamnav/planning/InflationLayer.h"
@@ -19,6 +21,7 @@ std::string toString(NavPhase p) {
     case NavPhase::Planning: return "planning";
     case NavPhase::Following: return "following";
     case NavPhase::Recovering: return "recovering";
+    case NavPhase::Relocalizing: return "relocalizing";
     case NavPhase::Arrived: return "arrived";
     case NavPhase::Failed: return "failed";
   }
@@ -33,6 +36,7 @@ std::string toString(FailureReason r) {
     case FailureReason::NoPath: return "no path";
     case FailureReason::TimedOut: return "timed out";
     case FailureReason::Stuck: return "stuck";
+    case FailureReason::LocalizationLost: return "localization lost";
   }
   return "?";
 }
@@ -105,6 +109,18 @@ NavOutput NavigatorCore::step(const NavInput& in) {
   const double budget = cfg_.navigator.time_limit_s;
   if (budget > 0 && in.stamp_s - request_start_s_ > budget)
     return fail(FailureReason::TimedOut, "no arrival within " + std::to_string(budget) + " s");
+  if (!in.pose_valid) return relocalizing(in);
+  if (phase_ == NavPhase::Relocalizing) {
+    // Relocalized: the path, the progress and the costmap marks belong to the old pose.
+    stats_.time_lost_s += in.stamp_s - lost_last_s_;
+    layer_ = planning::DynamicLayer(static_, cfg_.dynamic_layer);
+    last_pose_.reset();
+    oscillation_.reset();
+    progress_.reset();
+    goal_latched_ = false;
+    no_legal_cycles_ = 0;
+    phase_ = NavPhase::Planning;
+  }
   layer_.addScan(pseudoScan(in.obstacles_base, in.T_map_base, in.stamp_s, cfg_.navigator.scan_bins,
                             cfg_.dynamic_layer.clear_max_range_m));
   layer_.decay(in.stamp_s);
@@ -112,6 +128,13 @@ NavOutput NavigatorCore::step(const NavInput& in) {
   const bool jumped = last_pose_ && (in.T_map_base.translation() - last_pose_->translation()).norm() >
                                         cfg_.navigator.replan_jump_m;
   last_pose_ = in.T_map_base;
+  if (jumped) {
+    // The scans since the robot was really elsewhere were marked at the wrong
+    // pose: ghost obstacles (e.g. across the best route) the replan must not see.
+    layer_ = planning::DynamicLayer(static_, cfg_.dynamic_layer);
+    layer_.addScan(pseudoScan(in.obstacles_base, in.T_map_base, in.stamp_s, cfg_.navigator.scan_bins,
+                              cfg_.dynamic_layer.clear_max_range_m));
+  }
   if (jumped && phase_ != NavPhase::Planning) {
     oscillation_.reset();
     progress_.reset();
@@ -145,6 +168,7 @@ NavOutput NavigatorCore::plan(const NavInput& in, const planning::Costmap& live)
                                              hi + grow);
   }
   phase_ = NavPhase::Following;
+  align_pending_ = cfg_.navigator.align_to_path_deg > 0;
   return follow(in);
 }
 
@@ -208,6 +232,20 @@ NavOutput NavigatorCore::follow(const NavInput& in) {
     if (nav.replan_period_s > 0 && in.stamp_s - last_plan_s_ >= nav.replan_period_s)
       return plan(in, planningCostmapNow(in.stamp_s));
   }
+  if (align_pending_) {
+    // The path's heading 0.5 m ahead; turn to it in place when far off (never into an obstacle).
+    const std::size_t from = control::closestPathIndex(path_, in.T_map_base.translation());
+    const Eigen::Vector2d ahead = path_[control::carrotIndex(path_, from, 0.5)] - in.T_map_base.translation();
+    const double e = ahead.norm() > 0.1 ? common::wrapAngle(std::atan2(ahead.y(), ahead.x()) - in.T_map_base.yaw) : 0.0;
+    const double threshold = (progress_started_align_ ? 10.0 : nav.align_to_path_deg) * M_PI / 180;
+    if (std::abs(e) > threshold && !turnCollides(in, e)) {
+      progress_started_align_ = true;
+      // A turn that never ends (a base that does not move) is caught by the progress checker.
+      if (!progress_.update(in.T_map_base, in.stamp_s)) return startRecovery(in, "no progress");
+      return running(control::rotateTowards(e, in.velocity, cfg_.rotate_recovery.rotate));
+    }
+    align_pending_ = progress_started_align_ = false;
+  }
   if ((in.T_map_base.translation() - T_map_recovered_.translation()).norm() > nav.recovery_reset_m)
     recoveries_in_row_ = 0;
   const planning::Costmap local =
@@ -253,6 +291,58 @@ NavOutput NavigatorCore::startRecovery(const NavInput& in, const std::string& wh
   phase_ = NavPhase::Recovering;
   no_legal_cycles_ = 0;
   return recover(in);
+}
+
+// Lost: brake, then spin in place so the relocalizer sees the surroundings
+// from new headings. The spin is checked against this cycle's scan only (the
+// map pose is unknown): the footprint turned by up to 0.5 s of spin must not
+// contain a scan point; if one way is blocked the other is tried, if both are
+// the robot stands still. Fails after lost_timeout_s.
+NavOutput NavigatorCore::relocalizing(const NavInput& in) {
+  const auto& nav = cfg_.navigator;
+  if (phase_ != NavPhase::Relocalizing) {
+    phase_ = NavPhase::Relocalizing;
+    lost_since_s_ = lost_last_s_ = in.stamp_s;
+    lost_yaw_rad_ = 0;
+    ++stats_.lost_episodes;
+  }
+  stats_.time_lost_s += in.stamp_s - lost_last_s_;
+  lost_yaw_rad_ += std::abs(in.velocity.w_radps) * (in.stamp_s - lost_last_s_);
+  lost_last_s_ = in.stamp_s;
+  if (nav.lost_timeout_s > 0 && in.stamp_s - lost_since_s_ > nav.lost_timeout_s) {
+    char why[160];
+    std::snprintf(why, sizeof why, "no relocalization within %.0f s (spun %.0f deg while lost)", nav.lost_timeout_s,
+                  lost_yaw_rad_ * 180 / M_PI);
+    return fail(FailureReason::LocalizationLost, why);
+  }
+  control::RotateParams spin = cfg_.rotate_recovery.rotate;
+  // Braking within the acceleration limits (both speeds towards zero).
+  const auto towardsZero = [](double x, double step) { return x > 0 ? std::max(0.0, x - step) : std::min(0.0, x + step); };
+  const control::Velocity2 brake{towardsZero(in.velocity.v_mps, spin.acc_v_mps2 * spin.period_s),
+                                 towardsZero(in.velocity.w_radps, spin.acc_w_radps2 * spin.period_s)};
+  if (nav.lost_rotate_w_radps <= 0 || std::abs(in.velocity.v_mps) > 0.05) return running(brake);
+  spin.max_w_radps = std::min(spin.max_w_radps, nav.lost_rotate_w_radps);
+  spin.min_w_radps = std::min(spin.min_w_radps, spin.max_w_radps);
+  const double margin = dwa_.params().scan_margin_m;
+  const auto sweepCollides = [&](double dir) {
+    const double ahead = dir * spin.max_w_radps * cfg_.rotate_recovery.check_ahead_s;
+    for (const auto& p : in.obstacles_base) {
+      if (p.norm() > footprint_.circumscribedRadius() + margin || footprint_.contains(p, margin)) continue;
+      for (int k = 1; k <= 8; ++k) {  // only contacts the turn brings count
+        const double a = -ahead * k / 8;  // the footprint turned by -a: the point turned by a
+        if (footprint_.contains({std::cos(a) * p.x() - std::sin(a) * p.y(), std::sin(a) * p.x() + std::cos(a) * p.y()},
+                                margin))
+          return true;
+      }
+    }
+    return false;
+  };
+  // A circle turns on the spot whatever is near; a polygon must sweep free.
+  if (!footprint_.isCircle() && sweepCollides(lost_dir_)) {
+    lost_dir_ = -lost_dir_;
+    if (sweepCollides(lost_dir_)) return running(brake);
+  }
+  return running(control::rotateTowards(lost_dir_ * M_PI, in.velocity, spin));
 }
 
 // The running recovery (each has its own time limit); when it ends, replan.

@@ -14,6 +14,7 @@ namespace {
 
 struct SimLocalizerState {
   LocalizerParams params;
+  std::string prior_map_path;  ///< the scenario's map: what the robot was given, not the simulated world
   common::Pose2 T_map_start;
   bool start_known = true;
   std::unique_ptr<Localizer> localizer;
@@ -21,7 +22,9 @@ struct SimLocalizerState {
   sim::LocalizationReport operator()(sim::Simulator& sim) {
     const common::Pose2 odo = sim.robot().T_odom_base();
     if (!localizer) {
-      auto map = std::make_shared<const LocalizationMap>(planning::fromMrpt(sim.world().grid()), params);
+      // The prior map, not sim.world(): the simulated world may hold unmapped clutter ([unmapped]).
+      const sim::WorldMap prior = prior_map_path.empty() ? sim.world() : sim::WorldMap::load(prior_map_path);
+      auto map = std::make_shared<const LocalizationMap>(planning::fromMrpt(prior.grid()), params);
       localizer = std::make_unique<Localizer>(std::move(map), params);
       if (start_known) localizer->setPose(T_map_start, odo);
       else localizer->setUnknown(odo);
@@ -49,6 +52,7 @@ struct SimLocalizerState {
 sim::Localizer simLocalizer(const LocalizerParams& params, const sim::Scenario& scenario) {
   auto state = std::make_shared<SimLocalizerState>();
   state->params = params;
+  state->prior_map_path = scenario.map_path;
   state->T_map_start = scenario.T_world_start();
   state->start_known = scenario.localization.initial_pose == "known";
   return [state](sim::Simulator& sim) { return (*state)(sim); };

@@ -1,5 +1,7 @@
 #include "slamnav/sim/MrptReactiveNavigator.h"
 
+#include <stdexcept>
+
 #include <mrpt/config/CConfigFile.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/math/CPolygon.h>
@@ -122,7 +124,15 @@ void MrptReactiveNavigator::start(const NavRequest& request) {
 NavStatus MrptReactiveNavigator::step() {
   if (!plan_failure_.empty()) return {NavState::Failed, plan_failure_};
   if (!started_) return {NavState::Failed, "not started"};
-  nav_->navigationStep();
+  try {
+    nav_->navigationStep();
+  } catch (const std::exception& e) {
+    // MRPT aborts the navigation when the robot gives no pose (a lost localizer): a failure, not a crash.
+    std::string what = e.what();  // "==== MRPT exception ====\n<message>\nCall stack ..."
+    if (what.rfind("==== MRPT exception ====", 0) == 0) what = what.substr(what.find('\n') + 1);
+    what = what.substr(0, what.find('\n'));
+    return {NavState::Failed, "MRPT exception: " + what};
+  }
   using S = mrpt::nav::CAbstractNavigator;
   switch (nav_->getCurrentState()) {
     case S::NAV_ERROR: {

@@ -90,14 +90,30 @@ std::vector<float> obstacleDistance(const WorldMap& world) {
 }
 
 std::optional<OptimalPath> shortestGridPath(const WorldMap& world, const std::vector<float>& distance, double radius_m,
-                                            const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
+                                            const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                                            double snap_start_m) {
   const auto& grid = world.grid();
   const int nx = world.sizeX(), ny = world.sizeY();
   const double res = world.resolution();
   const auto passable = [&](int x, int y) {
     return x >= 0 && y >= 0 && x < nx && y < ny && distance[y * nx + x] - 0.5 * res >= radius_m;
   };
-  const int sx = grid.x2idx(from.x()), sy = grid.y2idx(from.y()), gx = grid.x2idx(to.x()), gy = grid.y2idx(to.y());
+  int sx = grid.x2idx(from.x()), sy = grid.y2idx(from.y());
+  const int gx = grid.x2idx(to.x()), gy = grid.y2idx(to.y());
+  double snap_m = 0;
+  if (!passable(sx, sy) && snap_start_m > 0) {
+    // The nearest passable cell centre within snap_start_m (exhaustive over the square).
+    const int r = static_cast<int>(std::ceil(snap_start_m / res));
+    double best = std::numeric_limits<double>::infinity();
+    int bx = sx, by = sy;
+    for (int y = sy - r; y <= sy + r; ++y)
+      for (int x = sx - r; x <= sx + r; ++x) {
+        if (!passable(x, y)) continue;
+        const double d = (world.cellCenter(x, y) - from).norm();
+        if (d < best && d <= snap_start_m) best = d, bx = x, by = y;
+      }
+    if (std::isfinite(best)) sx = bx, sy = by, snap_m = best;
+  }
   if (!passable(sx, sy) || !passable(gx, gy)) return std::nullopt;
   std::vector<double> cost(distance.size(), std::numeric_limits<double>::infinity());
   std::vector<int> parent(distance.size(), -1);
@@ -133,6 +149,10 @@ std::optional<OptimalPath> shortestGridPath(const WorldMap& world, const std::ve
   std::reverse(cells.begin(), cells.end());
   path.cells = pullTaut(world, passable, cells);
   for (size_t i = 1; i < path.cells.size(); ++i) path.length_m += (path.cells[i] - path.cells[i - 1]).norm();
+  if (snap_m > 0) {
+    path.cells.insert(path.cells.begin(), from);
+    path.length_m += snap_m, path.grid_length_m += snap_m;
+  }
   return path;
 }
 

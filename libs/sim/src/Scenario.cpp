@@ -22,6 +22,13 @@ void KidnapParams::validate() const {
   if (at_s > 0 && to.size() != 3) throw config::InvalidParam("to", "needs x_m y_m yaw_deg");
 }
 
+void UnmappedParams::validate() const {
+  if (boxes.size() % 4 != 0) throw config::InvalidParam("boxes", "needs x0 y0 x1 y1 per box");
+  for (size_t i = 0; i < boxes.size(); i += 4)
+    if (boxes[i + 2] <= boxes[i] || boxes[i + 3] <= boxes[i + 1])
+      throw config::InvalidParam("boxes", "box " + std::to_string(i / 4) + " needs x0 < x1 and y0 < y1");
+}
+
 common::Pose2 KidnapParams::T_world_to() const { return {to[0], to[1], to[2] * M_PI / 180.0}; }
 
 common::Pose2 Scenario::T_world_start() const {
@@ -80,6 +87,7 @@ Scenario loadScenario(const std::string& path, const std::string& mrpt_datasets_
   s.odometry = loader.load<OdometryNoiseParams>("odometry");
   s.localization = loader.load<LocalizationNoiseParams>("localization");
   s.kidnap = loader.load<KidnapParams>("kidnap");
+  s.unmapped = loader.load<UnmappedParams>("unmapped");
   for (const auto& section : loader.sectionsWithPrefix("obstacle."))
     s.obstacles.emplace_back(section.substr(9), loader.load<MovingObstacleParams>(section));
   loader.finish();

@@ -30,12 +30,24 @@ double threadCpuMs() {
   return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
-// The static map with every door drawn closed: the reference route is the one
-// a robot that knew the doors would close could take.
-WorldMap withClosedDoors(const WorldMap& world, const Scenario& s) {
+// The simulated world: the prior map with the scenario's unmapped boxes drawn
+// in (the navigator and the localizer keep the prior map).
+WorldMap withUnmapped(const WorldMap& prior, const UnmappedParams& u) {
+  if (u.boxes.empty()) return prior;
+  auto grid = std::make_shared<mrpt::maps::COccupancyGridMap2D>(prior.grid());
+  for (size_t i = 0; i + 3 < u.boxes.size(); i += 4)
+    for (int cy = std::max(0, grid->y2idx(u.boxes[i + 1])); cy <= std::min(prior.sizeY() - 1, grid->y2idx(u.boxes[i + 3])); ++cy)
+      for (int cx = std::max(0, grid->x2idx(u.boxes[i])); cx <= std::min(prior.sizeX() - 1, grid->x2idx(u.boxes[i + 2])); ++cx)
+        grid->setCell(cx, cy, 0.0f);
+  return WorldMap(grid);
+}
+
+// The map with the doors closed at time t drawn in (every door when t < 0):
+// the static reference route is the one a robot that knew the doors would close could take.
+WorldMap withClosedDoors(const WorldMap& world, const Scenario& s, double t_s = -1) {
   std::shared_ptr<mrpt::maps::COccupancyGridMap2D> grid;
   for (const auto& [name, p] : s.obstacles) {
-    if (p.type != "door") continue;
+    if (p.type != "door" || (t_s >= 0 && p.appear_s > t_s)) continue;
     if (!grid) grid = std::make_shared<mrpt::maps::COccupancyGridMap2D>(world.grid());
     for (int cy = std::max(0, grid->y2idx(p.rect[1])); cy <= std::min(world.sizeY() - 1, grid->y2idx(p.rect[3])); ++cy)
       for (int cx = std::max(0, grid->x2idx(p.rect[0])); cx <= std::min(world.sizeX() - 1, grid->x2idx(p.rect[2])); ++cx)
@@ -44,16 +56,17 @@ WorldMap withClosedDoors(const WorldMap& world, const Scenario& s) {
   return grid ? WorldMap(grid) : world;
 }
 
-// Start -> goal 1 -> goal 2 ... on the map inflated by the inscribed radius.
-std::optional<OptimalPath> referencePath(const WorldMap& static_world, const Scenario& s) {
-  const WorldMap world = withClosedDoors(static_world, s);
+// The shortest route from `from` through goals[first_goal..] on `world`, inflated by the inscribed radius.
+std::optional<OptimalPath> routeThrough(const WorldMap& world, const Scenario& s, Eigen::Vector2d from,
+                                        size_t first_goal, double snap_start_m = 0) {
   const auto distance = obstacleDistance(world);
   const Shape2 body = s.robot.shape();
   const double radius = body.isCircle() ? body.radius() : -body.signedDistance({0, 0});
   OptimalPath total;
-  Eigen::Vector2d from = s.T_world_start().translation();
-  for (const auto& g : s.goals()) {
-    const auto leg = shortestGridPath(world, distance, radius, from, {g.x, g.y});
+  const auto goals = s.goals();
+  for (size_t i = first_goal; i < goals.size(); ++i) {
+    const auto& g = goals[i];
+    const auto leg = shortestGridPath(world, distance, radius, from, {g.x, g.y}, i == first_goal ? snap_start_m : 0.0);
     if (!leg) return std::nullopt;
     total.length_m += leg->length_m;
     total.cells.insert(total.cells.end(), leg->cells.begin(), leg->cells.end());
@@ -61,6 +74,22 @@ std::optional<OptimalPath> referencePath(const WorldMap& static_world, const Sce
   }
   return total;
 }
+
+// Start -> goal 1 -> goal 2 ... with every door closed (the old, event-blind reference).
+std::optional<OptimalPath> referencePath(const WorldMap& world, const Scenario& s) {
+  return routeThrough(withClosedDoors(world, s), s, s.T_world_start().translation(), 0);
+}
+
+// An instant the world or the robot changed under the navigator: a door
+// closing (appear_s > 0) or a kidnapping. The optimal length given the events
+// restarts from the last one.
+struct EventMark {
+  double t_s = 0;
+  std::string what;
+  Eigen::Vector2d at;       ///< ground-truth position just after the event
+  double driven_m = 0;      ///< ground-truth distance driven until then
+  size_t goals_reached = 0;
+};
 
 // The MRPT clock runs on simulated time for the duration of a run.
 struct SimulatedClock {
@@ -81,6 +110,15 @@ struct RunMeter {
   // "stamp x y yaw" lines: ground truth, odometry, the pose the navigator was given.
   std::ostringstream truth_txt, odometry_txt, reported_txt;
   std::vector<NavEvent> events;  ///< the runner's own (kidnapping, localization)
+  std::vector<EventMark> marks;  ///< doors closing and kidnappings, in time order
+  std::vector<NavGoal> goals;    ///< of the scenario, in order
+  size_t goals_reached = 0;      ///< ground truth came within the tolerance of each, in order
+
+  /// The robot was carried elsewhere: the jump is not driven distance.
+  void teleported(const common::Pose2& T) { drawing.driven.push_back(T.translation()); }
+  void mark(const Simulator& sim, const std::string& what) {
+    marks.push_back({sim.time(), what, sim.robot().T_world_base().translation(), result.path_length_m, goals_reached});
+  }
 
   void sample(const Simulator& sim, const SimRobotInterface& robot, double dt_s) {
     const auto& T = sim.robot().T_world_base();
@@ -94,6 +132,10 @@ struct RunMeter {
     line(reported_txt, robot.lastReportedPose());
     if (!drawing.driven.empty()) result.path_length_m += (T.translation() - drawing.driven.back()).norm();
     drawing.driven.push_back(T.translation());
+    if (goals_reached < goals.size() &&
+        (T.translation() - Eigen::Vector2d(goals[goals_reached].x, goals[goals_reached].y)).norm() <=
+            goals[goals_reached].tolerance_m)
+      ++goals_reached;
     drawing.believed.push_back(robot.lastReportedPose().translation());
     const Eigen::Vector2d pose_error = robot.lastReportedPose().translation() - robot.truthAtLastReport().translation();
     result.max_pose_error_m = std::max(result.max_pose_error_m, pose_error.norm());
@@ -184,6 +226,8 @@ void writeMetrics(const std::string& path, const RunResult& r) {
   j["time_s"] = r.time_s;
   j["path_length_m"] = r.path_length_m;
   j["optimal_length_m"] = r.optimal_length_m ? common::Json(*r.optimal_length_m) : common::Json();
+  j["static_optimal_length_m"] = r.static_optimal_length_m ? common::Json(*r.static_optimal_length_m) : common::Json();
+  j["optimal_basis"] = r.optimal_basis;
   j["min_clearance_m"] = r.min_clearance_m;
   j["collisions"] = r.collisions;
   j["time_in_collision_s"] = r.time_in_collision_s;
@@ -235,11 +279,20 @@ NavStatus drive(const Scenario& s, Simulator& sim, SimRobotInterface& robot, Nav
   const double dt = s.scenario.dt_s;
   const double obstacle_snapshot_s = std::max(dt, s.scenario.time_limit_s / 8);
   bool kidnap_pending = s.kidnap.enabled();
+  std::vector<std::pair<double, std::string>> doors;  // closing later than t = 0: events
+  for (const auto& [name, p] : s.obstacles)
+    if (p.type == "door" && p.appear_s > 0) doors.emplace_back(p.appear_s, name);
+  std::sort(doors.begin(), doors.end());
+  size_t next_door = 0;
   while (sim.time() < s.scenario.time_limit_s) {
     clock.set(sim.stamp());
+    for (; next_door < doors.size() && sim.time() + 1e-9 >= doors[next_door].first; ++next_door)
+      m.mark(sim, "door " + doors[next_door].second + " closed");
     if (kidnap_pending && sim.time() >= s.kidnap.at_s) {
       kidnap_pending = false;
       sim.teleport(s.kidnap.T_world_to());
+      m.teleported(s.kidnap.T_world_to());
+      m.mark(sim, "kidnapped");
       m.events.push_back({sim.time(), "kidnapped"});
     }
     sim.scan();
@@ -268,17 +321,46 @@ NavStatus drive(const Scenario& s, Simulator& sim, SimRobotInterface& robot, Nav
 
 }  // namespace
 
+namespace {
+
+// The optimal length given the events of the run (see RunResult::optimal_length_m).
+void eventAwareOptimum(const Scenario& s, const WorldMap& world, RunMeter& m) {
+  RunResult& r = m.result;
+  if (m.marks.empty()) {
+    const auto ref = routeThrough(withClosedDoors(world, s, 0.0), s, s.T_world_start().translation(), 0);
+    if (ref) r.optimal_length_m = ref->length_m, m.drawing.reference = ref->cells;
+    r.optimal_basis = "from the start";
+    return;
+  }
+  const EventMark& e = m.marks.back();
+  char basis[192];
+  std::snprintf(basis, sizeof basis, "%.1f m driven until %s at %.1f s + optimal from (%.2f, %.2f)", e.driven_m,
+                e.what.c_str(), e.t_s, e.at.x(), e.at.y());
+  r.optimal_basis = basis;
+  if (e.goals_reached >= m.goals.size()) {
+    r.optimal_length_m = e.driven_m;
+    return;
+  }
+  // A robot touching a wall at the event starts from the nearest cell the inflated map allows.
+  const auto ref = routeThrough(withClosedDoors(world, s, e.t_s), s, e.at, e.goals_reached, 1.0);
+  if (!ref) return;  // the event left no way to the goal
+  r.optimal_length_m = e.driven_m + ref->length_m;
+  m.drawing.reference = ref->cells;
+}
+
+}  // namespace
+
 RunResult runScenario(const Scenario& s, const NavigatorFactory& factory, const RunOptions& o) {
   // 1. The world and its reference path.
-  const WorldMap world = WorldMap::load(s.map_path);
+  // The prior map goes to the navigator; the simulated world may hold unmapped clutter.
+  const WorldMap prior = WorldMap::load(s.map_path);
+  const WorldMap world = withUnmapped(prior, s.unmapped);
   RunMeter m;
   m.result.scenario = s.name;
   m.result.min_clearance_m = Simulator::kClearanceSearchM;
-  if (const auto reference = referencePath(world, s)) {
-    m.result.optimal_length_m = reference->length_m;
-    m.drawing.reference = reference->cells;
-  }
-  for (const auto& g : s.goals()) m.drawing.goals.emplace_back(g.x, g.y);
+  if (const auto reference = referencePath(world, s)) m.result.static_optimal_length_m = reference->length_m;
+  m.goals = s.goals();
+  for (const auto& g : m.goals) m.drawing.goals.emplace_back(g.x, g.y);
   // 2. Simulator, robot interface, recorder.
   Simulator sim(world, s.robot, s.odometry, s.lidar, s.movingObstacles(), s.T_world_start());
   SimRobotInterface robot(sim, poseSourceFromName(s.scenario.pose_source), s.localization);
@@ -291,9 +373,10 @@ RunResult runScenario(const Scenario& s, const NavigatorFactory& factory, const 
   m.result.navigator = nav->name();
   {
     const SimulatedClock clock(sim.stamp());  // navigators may read the clock while starting
-    nav->start({s.goals(), &world, s.robot, s.T_world_start()});
+    nav->start({s.goals(), &prior, s.robot, s.T_world_start()});
   }
   const NavStatus status = drive(s, sim, robot, *nav, rawlog.get(), m);
+  eventAwareOptimum(s, world, m);
   // 4. Judge and write.
   m.result.time_s = sim.time();
   m.result.cpu_ms_mean = m.result.cycles ? m.cpu_total_ms / m.result.cycles : 0;

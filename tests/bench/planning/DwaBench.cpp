@@ -11,6 +11,8 @@
 
 #include "OfficeMap.h"
 #include "slamnav/control/BackUpRecovery.h"
+#include "slamnav/control/CriticParams.h"
+#include "slamnav/control/DwaParams.h"
 #include "slamnav/control/CollisionChecker.h"
 #include "slamnav/control/DwaController.h"
 #include "slamnav/control/ProgressChecker.h"
@@ -74,7 +76,8 @@ struct DwaRun {
 // footprint against raw scan points with a 5 cm margin; the costmap is inflated for
 // the circumscribed radius + margin + half a cell, so that paths the planner finds
 // are paths the controller accepts (cells are centre-sampled).
-DwaRun driveThroughOffice(const planning::Footprint& fp) {
+DwaRun driveThroughOffice(const planning::Footprint& fp, const control::DwaParams& dwa_params,
+                          const control::CriticParams& critics) {
   DwaRun run;
   OfficeMapSpec spec;
   spec.cells = 400;
@@ -93,7 +96,7 @@ DwaRun driveThroughOffice(const planning::Footprint& fp) {
   for (int y = box.y() - 4; y < box.y() + 4; ++y)
     for (int x = box.x() - 4; x < box.x() + 4; ++x) world.at(x, y) = planning::OccupancyGrid::kOccupied;
   const planning::Costmap truth = buildStaticCostmap(world, fp, {});  // true contact: the real footprint
-  control::DwaController dwa({}, {}, fp);
+  control::DwaController dwa(dwa_params, critics, fp);
   common::Pose2 T(start.x(), start.y(), 0.0);
   control::Velocity2 v;
   control::BackUpRecovery backup;
@@ -158,25 +161,38 @@ std::string row(const char* label, const DwaRun& r) {
 }
 }  // namespace
 
-std::string runDwaBench() {
+std::string runDwaBench(const control::DwaParams& shipped, const control::CriticParams& shipped_critics) {
   std::ostringstream md;
+  char settings[160];
+  std::snprintf(settings, sizeof settings, "%.0f s rollouts × %d × %d samples, %.1f m/s, %.0f rad/s", shipped.sim_time_s,
+                shipped.v_samples, shipped.w_samples, shipped.max_v_mps, shipped.max_w_radps);
   md << "### Local controller: DWA cycle (slamnav), closed loop with the dynamic layer\n\n"
-        "20 m × 20 m office (400 × 400 cells), seed limits (0.5 m/s, 1 rad/s, 0.8 m/s², 2 rad/s²), 3 s rollouts at "
-        "0.1 s, 11 × 22 samples per cycle, 360-beam simulated scan (raw-scan check on every rollout pose), a 0.4 m box "
-        "missing from the static map on the route (seen by the scan → dynamic layer → `isPathBlocked` at 1 Hz → A* "
-        "replan on the live costmap). The controller works on an 8 m rolling window of the layered costmap; the "
+        "20 m × 20 m office (400 × 400 cells), 360-beam simulated scan (raw-scan check on every rollout pose), a 0.4 m "
+        "box missing from the static map on the route (seen by the scan → dynamic layer → `isPathBlocked` at 1 Hz → A* "
+        "replan on the live costmap). Two settings in the same run: the seed's (0.5 m/s, 1 rad/s, 0.8 m/s², 2 rad/s², "
+        "3 s rollouts at 0.1 s, 11 × 22 samples, default critics) and the shipped `[dwa]` + `[critics]` of "
+        "`ini/navigate.ini` ("
+     << settings
+     << "; the navigator replaces the limits by the scenario robot's). The controller works on an 8 m rolling window "
+        "of the layered costmap; the "
         "rectangle exercises the exact polygon-edge checks. Thread CPU time per cycle; replanning is not in the DWA "
         "column; contacts are counted against the true world with the true footprint. After 10 cycles without a legal "
         "rollout, or no progress (`ProgressChecker`: 0.5 m in 10 s), the loop backs up 0.3 m (`BackUpRecovery`) and "
         "replans, as the navigator will. Planner and controller share one costmap, inflated for "
         "the circumscribed radius + 7.5 cm; the controller checks the true footprint (exact polygon edges only where the "
         "costmap says an obstacle may be within the circumscribed radius).\n\n"
-        "| footprint | cycles | rollouts / cycle | DWA mean ms | p50 | p99 | max | local costmap (scan into layer + 8 m "
-        "window) mean ms | cycles without a legal rollout | back-up recoveries | replans | contacts | arrived |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  md << row("circle r 0.25 m", driveThroughOffice(planning::Footprint::circle(0.25)));
-  md << row("rectangle 0.60 × 0.45 m",
-            driveThroughOffice(planning::Footprint::polygon({{0.3, 0.225}, {-0.3, 0.225}, {-0.3, -0.225}, {0.3, -0.225}})));
+        "| settings | footprint | cycles | rollouts / cycle | DWA mean ms | p50 | p99 | max | local costmap (scan into "
+        "layer + 8 m window) mean ms | cycles without a legal rollout | back-up recoveries | replans | contacts | arrived |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  const planning::Footprint rect =
+      planning::Footprint::polygon({{0.3, 0.225}, {-0.3, 0.225}, {-0.3, -0.225}, {0.3, -0.225}});
+  for (int which = 0; which < 2; ++which) {
+    const control::DwaParams p = which == 0 ? control::DwaParams{} : shipped;
+    const control::CriticParams c = which == 0 ? control::CriticParams{} : shipped_critics;
+    const std::string label = which == 0 ? "| seed (3 s × 11 × 22) " : "| shipped (" + std::string(settings) + ") ";
+    md << label << row("circle r 0.25 m", driveThroughOffice(planning::Footprint::circle(0.25), p, c));
+    md << label << row("rectangle 0.60 × 0.45 m", driveThroughOffice(rect, p, c));
+  }
   return md.str();
 }
 

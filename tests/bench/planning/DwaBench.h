@@ -3,6 +3,10 @@
 
 #include <string>
 
+#include "slamnav/control/CriticParams.h"
+#include "slamnav/control/DwaParams.h"
+
 namespace slamnav::bench {
-std::string runDwaBench();
+/// The seed's settings and the shipped ones (ini/navigate.ini) side by side.
+std::string runDwaBench(const control::DwaParams& shipped, const control::CriticParams& shipped_critics);
 }

@@ -12,6 +12,8 @@
 #include <sstream>
 
 #include "DwaBench.h"
+#include "slamnav/config/Loader.h"
+#include "slamnav/navigation/NavigatorParams.h"
 #include "MapExport.h"
 #include "OfficeMap.h"
 #include "PlannerBench.h"
@@ -95,7 +97,9 @@ int main(int argc, char** argv) {
         "is not exact (its path lengths are 3–53 % over the optimum) and it grows obstacles by a square\n"
         "ceil(r / resolution), which closed Malaga query 3. Our A* is exact on its cost model (unit test against\n"
         "Dijkstra) and cost-aware; on the mostly-open, mostly-unknown Malaga map it is slower on 2 of 4 queries.\n\n";
-  md << bench::runDwaBench() << "\n";
+  config::Loader nav_ini(config::IniFile::load(std::string(SLAMNAV_SOURCE_DIR) + "/ini/navigate.ini"));
+  const navigation::NavigatorConfig nav = navigation::loadNavigatorConfig(nav_ini);
+  md << bench::runDwaBench(nav.dwa, nav.critics) << "\n";
   std::printf("%s", md.str().c_str());
   if (write) common::replaceMarkedSection(std::string(SLAMNAV_SOURCE_DIR) + "/docs/benchmarks.md", "planning", md.str());
   return 0;

@@ -200,3 +200,31 @@ TEST(Localizer, MapWithoutObstaclesIsATypedInputError) {
   const planning::OccupancyGrid empty(g, planning::OccupancyGrid::kFree);
   EXPECT_THROW(navigation::LocalizationMap(empty, navigation::LocalizerParams{}), common::InputError);
 }
+
+// The shipped relocalization keeps several distinct poses per tile (one per
+// heading sector, the best reloc_per_tile of them) before ICP verification:
+// on the real map it finds the true pose from poses far apart, as the
+// one-per-tile search does, searching every sector (more branch-and-bound
+// nodes, same tiles). (Measured: it verifies fewer distinct places, since a
+// good tile's runners-up take verification slots; bench_relocalization.)
+TEST(Localizer, MultiCandidateRelocalizationOnTheRealMap) {
+  navigation::LocalizerParams multi;
+  multi.reloc_heading_sectors = 4;
+  multi.reloc_per_tile = 3;
+  navigation::LocalizerParams single = multi;
+  single.reloc_heading_sectors = 1;
+  single.reloc_per_tile = 1;
+  const auto map = localizationMap(intel(), multi);
+  for (const Pose2& truth : {Pose2(13.25, -10, -M_PI / 2), Pose2(6.67, -1.67, -0.80)}) {
+    const auto scan = scanAt(intel(), truth);
+    const auto m = navigation::relocalize(scan, *map, multi);
+    const auto s = navigation::relocalize(scan, *map, single);
+    ASSERT_TRUE(m.ok()) << toString(m.status) << " at " << truth.x << " " << truth.y;
+    EXPECT_LT(distance(m.T_map_base, truth), 0.2);
+    EXPECT_LT(yawDeg(m.T_map_base, truth), 3.0);
+    ASSERT_TRUE(s.ok());
+    EXPECT_LT(distance(m.T_map_base, s.T_map_base), 0.05);  // the same answer
+    EXPECT_GT(m.nodes, s.nodes);
+    EXPECT_EQ(m.tiles, s.tiles);
+  }
+}

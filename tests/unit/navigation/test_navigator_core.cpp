@@ -201,3 +201,93 @@ TEST(NavigatorCore, GoalHeadingNeverTurnsAPolygonIntoAWall) {
   const Drive d = drive(nav, world, common::Pose2(3, 5, 0), 20);
   EXPECT_EQ(d.last.phase, NavPhase::Arrived) << d.last.detail;
 }
+
+// Behaviour while the localizer is lost (NavInput::pose_valid = false): brake,
+// spin in place, replan from the relocalized pose, or fail as localization lost.
+TEST(NavigatorCore, LostThenRelocalizedSpinsThenReplansAndArrives) {
+  const auto world = room();
+  NavigatorConfig c = fastConfig();
+  c.navigator.lost_rotate_w_radps = 0.5;
+  NavigatorCore nav(c, world, planning::Footprint::circle(0.25));
+  nav.setGoals({{Eigen::Vector2d(8, 8), 0.25}});
+  common::Pose2 T(2, 2, 0);
+  control::Velocity2 v;
+  double t = 0;
+  for (; t < 2.0; t += 0.1) {  // under way
+    const NavOutput out = nav.step({t, T, v, scan(world, T)});
+    ASSERT_EQ(out.phase, NavPhase::Following) << out.detail;
+    v = out.cmd;
+    T = control::rollout(T, v, 0.1, 0.1).poses.back();
+  }
+  ASSERT_GT(v.v_mps, 0.2);
+  // Carried away (to a pose the navigator is not told): lost for 4 s.
+  T = common::Pose2(7, 2, M_PI / 2);
+  double max_w = 0;
+  bool braked_first = false;
+  for (const double t_lost = t; t < t_lost + 4.0; t += 0.1) {
+    NavInput in{t, common::Pose2(), v, scan(world, T)};
+    in.pose_valid = false;
+    const NavOutput out = nav.step(in);
+    ASSERT_EQ(out.phase, NavPhase::Relocalizing) << out.detail;
+    if (t < t_lost + 0.05) braked_first = out.cmd.v_mps < v.v_mps && std::abs(out.cmd.w_radps) < 0.21;
+    EXPECT_LE(out.cmd.v_mps, v.v_mps + 1e-9);  // never speeds up while lost
+    max_w = std::max(max_w, std::abs(out.cmd.w_radps));
+    v = out.cmd;
+    T = control::rollout(T, v, 0.1, 0.1).poses.back();
+  }
+  EXPECT_TRUE(braked_first);
+  EXPECT_NEAR(v.v_mps, 0.0, 1e-9);             // stopped ...
+  EXPECT_NEAR(max_w, 0.5, 1e-6);               // ... and spinning at lost_rotate_w_radps
+  EXPECT_EQ(nav.stats().lost_episodes, 1);
+  EXPECT_NEAR(nav.stats().time_lost_s, 3.9, 0.15);
+  const int plans_before = nav.stats().plans;
+  // Relocalized: replans from the true pose and arrives.
+  const Drive d = drive(nav, world, T, 60);
+  ASSERT_EQ(d.last.phase, NavPhase::Arrived) << d.last.detail;
+  EXPECT_GT(nav.stats().plans, plans_before);
+  EXPECT_EQ(d.contacts, 0);
+  EXPECT_EQ(d.phases.front(), NavPhase::Following);
+}
+
+TEST(NavigatorCore, LostBeyondTheLimitFailsAsLocalizationLost) {
+  const auto world = room();
+  NavigatorConfig c = fastConfig();
+  c.navigator.lost_timeout_s = 3.0;
+  NavigatorCore nav(c, world, planning::Footprint::circle(0.25));
+  nav.setGoals({{Eigen::Vector2d(8, 8), 0.25}});
+  const common::Pose2 T(5, 5, 0);
+  NavOutput out;
+  double t = 0;
+  for (; t < 10 && out.phase != NavPhase::Failed; t += 0.1) {
+    NavInput in{t, common::Pose2(), out.cmd, scan(world, T)};
+    in.pose_valid = false;
+    out = nav.step(in);
+  }
+  EXPECT_EQ(out.phase, NavPhase::Failed);
+  EXPECT_EQ(out.reason, FailureReason::LocalizationLost) << out.detail;
+  EXPECT_EQ(toString(out.reason), "localization lost");
+  EXPECT_NEAR(t, 3.1, 0.15);  // fails just after the limit, not at once, not later
+  EXPECT_EQ(out.cmd.v_mps, 0.0);
+  EXPECT_EQ(out.cmd.w_radps, 0.0);
+}
+
+// A long polygon between two close walls: spinning would sweep it into them,
+// so while lost it stands still instead.
+TEST(NavigatorCore, LostPolygonRobotNeverSpinsIntoAWall) {
+  auto world = room();
+  box(world, 0, 0, 9.95, 4.65);  // corridor 4.65 < y < 5.35 (0.7 m wide)
+  box(world, 0, 5.35, 9.95, 9.95);
+  const planning::Footprint fp = planning::Footprint::polygon(
+      {Eigen::Vector2d(0.6, 0.2), Eigen::Vector2d(-0.6, 0.2), Eigen::Vector2d(-0.6, -0.2), Eigen::Vector2d(0.6, -0.2)});
+  NavigatorCore nav(fastConfig(), world, fp);
+  nav.setGoals({{Eigen::Vector2d(8, 5), 0.3}});
+  const common::Pose2 T(3, 5, 0);
+  for (double t = 0; t < 3; t += 0.1) {
+    NavInput in{t, common::Pose2(), {}, scan(world, T)};
+    in.pose_valid = false;
+    const NavOutput out = nav.step(in);
+    ASSERT_EQ(out.phase, NavPhase::Relocalizing);
+    EXPECT_EQ(out.cmd.w_radps, 0.0);
+    EXPECT_EQ(out.cmd.v_mps, 0.0);
+  }
+}

@@ -2,6 +2,8 @@
 // simulator) on shipped scenarios, with the shipped configuration.
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "slamnav/config/Loader.h"
 #include "slamnav/navigation/SimLocalizer.h"
 #include "slamnav/navigation/SlamnavNavigator.h"
@@ -76,4 +78,49 @@ TEST(NavigatorScenarios, KidnappedRobotRelocalizesAndArrives) {
   EXPECT_LT(lost_s - kidnapped_s, 1.0);
   EXPECT_LT(r.localization.error_mean_m, 0.2);  // the kidnapped second included
   EXPECT_LE(r.final_goal_error_m, 0.3 + 0.05);
+}
+
+namespace {
+sim::RunResult runWith(const std::string& name, const std::function<void(navigation::NavigatorConfig&)>& edit) {
+  config::Loader l(config::IniFile::load(std::string(SLAMNAV_SOURCE_DIR) + "/ini/navigate.ini"));
+  auto cfg = navigation::loadNavigatorConfig(l);
+  edit(cfg);
+  const auto s = sim::loadScenario(std::string(SLAMNAV_SOURCE_DIR) + "/scenarios/" + name + ".ini");
+  sim::RunOptions o;
+  o.write_rawlog = o.write_image = false;
+  return sim::runScenario(s, navigation::slamnavFactory(cfg), navigation::withLocalizer(o, cfg.localizer, s));
+}
+}  // namespace
+
+// Kidnapped into a spot whose scan is ambiguous: the relocalizer fails while
+// the robot stands; spinning in place gives it views until one is unambiguous.
+// Without the spin the same view stays ambiguous and the navigator fails typed.
+TEST(NavigatorScenarios, LostRobotSpinsUntilRelocalizedAndArrives) {
+  const auto r = run("intel_kidnapped_ambiguous");
+  EXPECT_EQ(r.outcome, "arrived") << r.reason;
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_EQ(r.localization.lost_events, 1);
+  EXPECT_GE(r.localization.relocalization_failures, 1);  // ambiguous before the spin showed more
+  EXPECT_EQ(r.localization.relocalizations, 1);
+  EXPECT_GT(r.localization.time_lost_s, 1.0);
+  ASSERT_TRUE(r.pathRatio());
+  EXPECT_LT(*r.pathRatio(), 1.1);  // against the optimum from the landing pose
+  const auto still = runWith("intel_kidnapped_ambiguous", [](auto& c) { c.navigator.lost_rotate_w_radps = 0; });
+  EXPECT_EQ(still.outcome, "failed");
+  EXPECT_EQ(still.reason.rfind("localization lost", 0), 0u) << still.reason;
+  EXPECT_EQ(still.localization.relocalizations, 0);
+}
+
+// The simulated world holds 10 boxes and 2 people the prior map does not:
+// regression bounds on the localization error and the run.
+TEST(NavigatorScenarios, LocalizationWithUnmappedClutterStaysWithinBounds) {
+  const auto r = run("intel_localization_clutter");
+  EXPECT_EQ(r.outcome, "arrived") << r.reason;
+  EXPECT_EQ(r.collisions, 0);
+  ASSERT_TRUE(r.localization.used);
+  EXPECT_EQ(r.localization.lost_events, 0);
+  EXPECT_LT(r.localization.error_mean_m, 0.03);  // measured 0.009
+  EXPECT_LT(r.localization.error_max_m, 0.15);   // measured 0.041
+  EXPECT_LT(r.localization.yaw_error_max_deg, 2.0);
+  EXPECT_GT(r.localization.confidence_mean, 0.6);
 }

@@ -8,6 +8,7 @@
 
 #include <fstream>
 
+#include "slamnav/common/Error.h"
 #include "slamnav/sim/ScenarioRunner.h"
 
 using namespace slamnav;
@@ -116,4 +117,75 @@ TEST(SimRobotInterface, PoseSourcesObstaclesAndCommands) {
   points.getPoint(points.size() / 2, x, y, z);
   EXPECT_LT(std::hypot(x, y), s.lidar.max_range_m + 1e-3);
   EXPECT_NEAR(z, s.lidar.mount_z_m, 1e-6);
+}
+
+// The optimal length given the events: distance driven until the event + the
+// shortest route from where the robot was on the world after it.
+TEST(ScenarioRunner, OptimalLengthGivenADoorClosingMidRun) {
+  // A 10 m wall across x = 8..8.3, y = 5..15 appears at t = 2 s; the robot is then at x = 4.
+  const std::string door = "[obstacle.door]\ntype = door\nrect = 8 5 8.3 15\nappear_s = 2\n";
+  const auto r = runScenario(openScenario(door), scripted(1.0, 0, 30));
+  ASSERT_TRUE(r.optimal_length_m && r.static_optimal_length_m);
+  // Round the wall's upper end inflated by the 0.25 m radius (+ half a cell): corners (8, 15.3) and (8.3, 15.3).
+  const double around = [](Eigen::Vector2d a) {
+    return (Eigen::Vector2d(8.0, 15.3) - a).norm() + 0.3 + (Eigen::Vector2d(12, 10) - Eigen::Vector2d(8.3, 15.3)).norm();
+  }(Eigen::Vector2d(4, 10));
+  EXPECT_NEAR(*r.optimal_length_m, 2.0 + around, 0.3) << r.optimal_basis;
+  EXPECT_NE(r.optimal_basis.find("door door closed at 2.0 s"), std::string::npos) << r.optimal_basis;
+  // The old reference: the door closed from the start at (2, 10).
+  const double static_around = (Eigen::Vector2d(8.0, 15.3) - Eigen::Vector2d(2, 10)).norm() + 0.3 +
+                               (Eigen::Vector2d(12, 10) - Eigen::Vector2d(8.3, 15.3)).norm();
+  EXPECT_NEAR(*r.static_optimal_length_m, static_around, 0.3);
+  EXPECT_GT(*r.optimal_length_m, *r.static_optimal_length_m + 0.4);
+  // A door that closes after the run: no event, the straight line.
+  const std::string late = "[obstacle.door]\ntype = door\nrect = 8 5 8.3 15\nappear_s = 100\n";
+  const auto q = runScenario(openScenario(late), scripted(1.0, 0, 30));
+  ASSERT_TRUE(q.optimal_length_m);
+  EXPECT_NEAR(*q.optimal_length_m, 10.0, 0.1);
+  EXPECT_NEAR(*q.static_optimal_length_m, static_around, 0.3);
+  EXPECT_EQ(q.optimal_basis, "from the start");
+}
+
+TEST(ScenarioRunner, OptimalLengthGivenAKidnappingStartsAtTheLandingPose) {
+  // 1 m/s east from (2, 10); at 3 s carried to (6, 4) heading 45 deg; 2 s more.
+  const auto r = runScenario(openScenario("[kidnap]\nat_s = 3\nto = 6 4 45\n"), scripted(1.0, 0, 50));
+  ASSERT_TRUE(r.optimal_length_m);
+  EXPECT_NEAR(*r.optimal_length_m, 3.0 + std::hypot(6.0, 6.0), 0.15) << r.optimal_basis;
+  EXPECT_NEAR(*r.static_optimal_length_m, 10.0, 0.1);
+  // The carry is not driven distance: 3 s + 2 s at 1 m/s.
+  EXPECT_NEAR(r.path_length_m, 5.0, 0.15);
+}
+
+TEST(ScenarioRunner, UnmappedBoxesAreInTheSimulatedWorldOnly) {
+  // A box across the straight route: the robot hits it (collision) and the
+  // optimal route goes round it; the navigator is told the prior map without it.
+  const std::string box = "[unmapped]\nboxes = 6 8 6.5 12\n";
+  const WorldMap* seen = nullptr;
+  int occupied_in_prior = -1;
+  class Probe : public NavigatorUnderTest {
+   public:
+    Probe(const WorldMap*& seen, int& occ) : seen_(seen), occ_(occ) {}
+    std::string name() const override { return "probe"; }
+    void start(const NavRequest& req) override {
+      seen_ = req.map;
+      occ_ = req.map->isOccupied(125, 200);  // (6.25 m, 10 m) at 5 cm cells from the origin
+    }
+    NavStatus step() override { return {NavState::Failed, "probe"}; }
+    const WorldMap*& seen_;
+    int& occ_;
+  };
+  runScenario(openScenario(box), [&](mrpt::nav::CRobot2NavInterface&) {
+    return std::make_unique<Probe>(seen, occupied_in_prior);
+  });
+  EXPECT_NE(seen, nullptr);
+  EXPECT_EQ(occupied_in_prior, 0);  // the prior map has no box
+  const auto r = runScenario(openScenario(box), scripted(1.0, 0, 100));
+  EXPECT_EQ(r.collisions, 1);  // the simulated world has it
+  EXPECT_NEAR(r.path_length_m, 6.0 - 0.25 - 2.0 - 0.05, 0.15);
+  ASSERT_TRUE(r.optimal_length_m);
+  EXPECT_GT(*r.optimal_length_m, 10.3);  // round the box
+  const std::string bad = "/tmp/slamnav_test_runner_bad.ini";
+  std::ofstream(bad) << "[scenario]\nmap = " << SLAMNAV_SOURCE_DIR
+                     << "/maps/worlds/open_space.yaml\nstart = 2 10 0\ngoals = 12 10\n[unmapped]\nboxes = 6 8 5 12\n";
+  EXPECT_THROW(loadScenario(bad), common::ConfigError);
 }

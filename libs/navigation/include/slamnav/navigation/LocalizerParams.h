@@ -33,7 +33,9 @@ struct LocalizerParams {
   double max_jump_deg = 15.0;
   // Global relocalization: branch-and-bound correlative search per tile over the
   // map's free space, the best hypotheses verified by ICP.
-  double reloc_tile_m = 6.0;          ///< tile edge; one best pose per tile
+  double reloc_tile_m = 6.0;          ///< tile edge
+  int reloc_heading_sectors = 4;      ///< each tile searched per heading sector (best pose of each)
+  int reloc_per_tile = 3;             ///< distinct best poses a tile keeps for verification
   double reloc_resolution_m = 0.1;    ///< likelihood grid cell of the search
   double reloc_sigma_m = 0.15;        ///< likelihood field width
   int reloc_levels = 6;               ///< pyramid depth
@@ -66,6 +68,10 @@ struct LocalizerParams {
     v.field("max_jump_m", max_jump_m, "larger correction of the odometry prediction is bad", config::positive());
     v.field("max_jump_deg", max_jump_deg, "larger heading correction is bad", config::positive());
     v.field("reloc_tile_m", reloc_tile_m, "relocalization tile edge", config::positive());
+    v.field("reloc_heading_sectors", reloc_heading_sectors, "heading sectors searched separately in each tile",
+            config::between(1, 36));
+    v.field("reloc_per_tile", reloc_per_tile, "distinct best poses a tile keeps for ICP verification",
+            config::between(1, 36));
     v.field("reloc_resolution_m", reloc_resolution_m, "relocalization grid cell", config::positive());
     v.field("reloc_sigma_m", reloc_sigma_m, "relocalization likelihood width", config::positive());
     v.field("reloc_levels", reloc_levels, "relocalization pyramid depth", config::between(1, 12));

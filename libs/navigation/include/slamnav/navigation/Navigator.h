@@ -18,7 +18,9 @@ class Navigator {
   Navigator(mrpt::nav::CRobot2NavInterface& robot, std::unique_ptr<NavigatorCore> core);
 
   void navigateTo(std::vector<Goal> goals);
-  /// One cycle; a robot interface that cannot report its pose or obstacles stops the robot.
+  /// One cycle; a robot interface that cannot report its obstacles stops the
+  /// robot; one that reports obstacles but no pose (a lost localizer) gets the
+  /// core's relocalizing behaviour (spin in place).
   NavOutput step();
   const NavigatorCore& core() const { return *core_; }
 
@@ -26,6 +28,7 @@ class Navigator {
   mrpt::nav::CRobot2NavInterface& robot_;
   std::unique_ptr<NavigatorCore> core_;
   bool ended_ = false;  ///< the terminal stop was sent
+  control::Velocity2 last_cmd_;  ///< the velocity estimate while no pose is reported
 };
 
 }  // namespace slamnav::navigation

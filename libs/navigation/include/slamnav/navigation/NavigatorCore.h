@@ -9,6 +9,10 @@
 // checks the path against the live costmap (replanning when it is blocked),
 // recovering backs up / rotates (alternately) when DWA has no legal rollout,
 // oscillates or makes no progress; too many recoveries in a row is "stuck".
+// While the pose is invalid (the localizer is lost) the navigator is
+// relocalizing: it brakes, then spins in place (scan-checked, both ways) so
+// the global relocalizer gets new views; a valid pose again replans from it,
+// lost beyond lost_timeout_s fails as "localization lost".
 #pragma once
 
 #include <Eigen/Core>
@@ -30,8 +34,8 @@
 
 namespace slamnav::navigation {
 
-enum class NavPhase { Idle, Planning, Following, Recovering, Arrived, Failed };
-enum class FailureReason { None, StartOccupied, GoalOccupied, NoPath, TimedOut, Stuck };
+enum class NavPhase { Idle, Planning, Following, Recovering, Relocalizing, Arrived, Failed };
+enum class FailureReason { None, StartOccupied, GoalOccupied, NoPath, TimedOut, Stuck, LocalizationLost };
 std::string toString(NavPhase p);
 std::string toString(FailureReason r);
 
@@ -47,6 +51,9 @@ struct NavInput {
   common::Pose2 T_map_base;
   control::Velocity2 velocity;                 ///< measured, base frame
   std::vector<Eigen::Vector2d> obstacles_base;  ///< sensed obstacle points now
+  /// false: the localizer is lost; T_map_base is meaningless and velocity is
+  /// the last command (the obstacles are still sensed in the base frame).
+  bool pose_valid = true;
 };
 
 struct NavOutput {
@@ -58,6 +65,8 @@ struct NavOutput {
 
 struct NavStats {
   int plans = 0, blocked_replans = 0, recoveries = 0, cycles = 0;
+  int lost_episodes = 0;      ///< entries into relocalizing
+  double time_lost_s = 0;     ///< summed over the episodes (the last one until now)
 };
 
 class NavigatorCore {
@@ -82,6 +91,7 @@ class NavigatorCore {
   bool turnCollides(const NavInput& in, double yaw_error_rad);
   NavOutput recover(const NavInput& in);
   NavOutput startRecovery(const NavInput& in, const std::string& why);
+  NavOutput relocalizing(const NavInput& in);
   bool pathBlocked(const NavInput& in, planning::Costmap& live_out);
   NavOutput running(const control::Velocity2& cmd) const { return {phase_, FailureReason::None, "", cmd}; }
   planning::Costmap planningCostmapNow(double now_s);
@@ -113,6 +123,10 @@ class NavigatorCore {
   bool narrowed_ = false;  ///< static_ was rebuilt for the inscribed radius
   bool backing_up_ = false;  ///< which recovery is running
   common::Pose2 T_map_recovered_;
+  double lost_since_s_ = 0, lost_yaw_rad_ = 0, lost_last_s_ = 0;  ///< relocalizing: start, integrated spin
+  double lost_dir_ = 1;  ///< spin direction (+1 left)
+  bool align_pending_ = false;  ///< a new path: turn to its heading first (align_to_path_deg)
+  bool progress_started_align_ = false;  ///< turning to the path (until within 10 deg)
   NavStats stats_;
 };
 

@@ -47,6 +47,15 @@ struct NavigatorParams {
   double approach_decel_mps2 = 0.5;
   double replan_jump_m = 0.5;           ///< a pose jump this large between cycles (relocalization) replans
   bool use_robot_limits = true;         ///< take DWA/recovery limits from the robot model
+  /// While the localizer reports lost: stop, then spin in place at this yaw
+  /// rate (collision-checked against the scan) so the relocalizer sees new
+  /// views; 0 = stand still.
+  double lost_rotate_w_radps = 0.5;
+  double lost_timeout_s = 30.0;         ///< lost this long: fail with "localization lost" (0 = never)
+  /// A new path that leaves this far off the robot's heading is first turned
+  /// to in place (Nav2's rotation shim): DWA's critics can deadlock when the
+  /// goal field and the path pull different ways (symmetric routes); 0 = never.
+  double align_to_path_deg = 30.0;
 
   template <class V>
   void visit(V& v) {
@@ -76,6 +85,12 @@ struct NavigatorParams {
     v.field("replan_jump_m", replan_jump_m, "pose jump between cycles that replans (relocalization)",
             config::positive());
     v.field("use_robot_limits", use_robot_limits, "take velocity/acceleration limits from the robot model");
+    v.field("lost_rotate_w_radps", lost_rotate_w_radps, "yaw rate of the spin in place while lost, 0 = stand still",
+            config::nonNegative());
+    v.field("lost_timeout_s", lost_timeout_s, "lost this long fails as localization lost, 0 = never",
+            config::nonNegative());
+    v.field("align_to_path_deg", align_to_path_deg, "turn in place first to a new path this far off the heading, 0 = never",
+            config::between(0, 180));
   }
   void validate() const {}
 };

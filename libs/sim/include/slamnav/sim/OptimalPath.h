@@ -27,7 +27,11 @@ struct OptimalPath {
 /// minus half a cell), then pulled taut by greedy line-of-sight shortcuts
 /// through the same free cells (removes the 8-connected metric's up-to-8%
 /// excess); nothing when either end is blocked or no path exists.
+/// snap_start_m > 0: a start off the passable cells (a robot close to a wall
+/// when an event happens) starts from the nearest passable cell within this
+/// distance instead, the straight step to it counted in the length.
 std::optional<OptimalPath> shortestGridPath(const WorldMap& world, const std::vector<float>& distance, double radius_m,
-                                            const Eigen::Vector2d& from, const Eigen::Vector2d& to);
+                                            const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                                            double snap_start_m = 0.0);
 
 }  // namespace slamnav::sim

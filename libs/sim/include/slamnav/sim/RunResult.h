@@ -16,7 +16,15 @@ struct RunResult {
   bool expected = false;       ///< outcome matches the scenario's expectation
   double time_s = 0;           ///< simulated time until the outcome
   double path_length_m = 0;    ///< ground-truth distance driven
-  std::optional<double> optimal_length_m;  ///< grid Dijkstra on the inflated map (none: no path)
+  /// Optimal length given the events of the run (a door closing, a kidnapping):
+  /// distance driven until the last event + the optimal length from where the
+  /// robot was just after it (a kidnapping: the landing pose) through the goals
+  /// not reached yet, on the world as it is after the event; without events the
+  /// optimal length from the start on the world at t = 0 (none: no path).
+  std::optional<double> optimal_length_m;
+  /// The old reference: from the start with every door drawn closed, events ignored.
+  std::optional<double> static_optimal_length_m;
+  std::string optimal_basis;   ///< how optimal_length_m was made (the event it starts after)
   double min_clearance_m = 0;  ///< footprint to anything (capped at Simulator::kClearanceSearchM)
   int collisions = 0;          ///< separate contact episodes
   double time_in_collision_s = 0;

@@ -68,6 +68,23 @@ struct KidnapParams {
   common::Pose2 T_world_to() const;
 };
 
+/// The [unmapped] section: the simulated world differs from the prior map the
+/// navigator and the localizer are given (unmapped static clutter: boxes,
+/// furniture). The simulator ray-casts and collides with the boxes; the
+/// planner and the localizer never see them in their map.
+struct UnmappedParams {
+  std::vector<double> boxes;  ///< x0 y0 x1 y1 per box (m, world frame), axis-aligned
+  std::string note;           ///< what the clutter stands for
+
+  template <class V>
+  void visit(V& v) {
+    v.field("boxes", boxes, "unmapped boxes in the simulated world only: x0 y0 x1 y1 per box (m)");
+    v.field("note", note, "what the clutter stands for");
+  }
+  void validate() const;
+  int count() const { return static_cast<int>(boxes.size() / 4); }
+};
+
 struct Scenario {
   std::string file;
   std::string name;      ///< file name without .ini
@@ -78,6 +95,7 @@ struct Scenario {
   OdometryNoiseParams odometry;
   LocalizationNoiseParams localization;
   KidnapParams kidnap;
+  UnmappedParams unmapped;
   std::vector<std::pair<std::string, MovingObstacleParams>> obstacles;
   config::EffectiveConfig effective;
 
