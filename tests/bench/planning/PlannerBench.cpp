@@ -59,6 +59,7 @@ Row runQuery(const planning::Costmap& cm, const mrpt::maps::COccupancyGridMap2D&
   // Reference "optimal": geometric shortest 8-connected path, any-angle shortcut.
   planning::AStarParams shortest;
   shortest.cost_weight = 0;
+  shortest.timeout_ms = 0;  // the reference must not time out on a loaded machine
   planning::PathSmootherParams sp0;
   sp0.cost_weight = 0;
   row.ref_len = smoothPath(planning::AStarPlanner(shortest).plan(cm, s, t).points, cm, sp0).length_m;
