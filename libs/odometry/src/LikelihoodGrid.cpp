@@ -30,32 +30,42 @@ LikelihoodGrid::LikelihoodGrid(const Points2& points, double resolution_m, doubl
     for (int dx = -r; dx <= r; ++dx)
       kernel[std::size_t((dy + r) * (2 * r + 1) + dx + r)] =
           float(std::exp(-0.5 * (dx * dx + dy * dy) * res_ * res_ / (sigma_m * sigma_m)));
+  const int k = 2 * r + 1;
   for (const auto& p : points) {
     const Eigen::Vector2i c = cellOf(p);
-    for (int dy = -r; dy <= r; ++dy)
-      for (int dx = -r; dx <= r; ++dx) {
-        const int x = c.x() + dx, y = c.y() + dy;
-        if (x < 0 || y < 0 || x >= width_ || y >= height_) continue;
-        float& v = base[std::size_t(y) * std::size_t(width_) + std::size_t(x)];
-        v = std::max(v, kernel[std::size_t((dy + r) * (2 * r + 1) + dx + r)]);
-      }
+    const int x0 = std::max(c.x() - r, 0), x1 = std::min(c.x() + r, width_ - 1);
+    const int y0 = std::max(c.y() - r, 0), y1 = std::min(c.y() + r, height_ - 1);
+    for (int y = y0; y <= y1; ++y) {
+      float* row = base.data() + std::size_t(y) * std::size_t(width_);
+      const float* kr = kernel.data() + std::size_t((y - c.y() + r) * k);  // kernel row; column x - c.x() + r
+      for (int x = x0; x <= x1; ++x) row[x] = std::max(row[x], kr[x - c.x() + r]);
+    }
   }
   pyramid_.push_back(std::move(base));
-  // Level h from h-1: the max of four blocks of 2^(h-1) cells.
+  // Level h from h-1: the max of four blocks of 2^(h-1) cells, as two
+  // separable passes (along x, then along y; same values).
+  const std::size_t W = std::size_t(width_);
+  std::vector<float> tmp(pyramid_.back().size());
   for (int h = 1; h < levels; ++h) {
     const std::vector<float>& prev = pyramid_.back();
     const int s = 1 << (h - 1);
-    std::vector<float> next(prev.size(), 0.f);
-    for (int y = 0; y < height_; ++y)
-      for (int x = 0; x < width_; ++x) {
-        float m = prev[std::size_t(y) * std::size_t(width_) + std::size_t(x)];
-        if (x + s < width_) m = std::max(m, prev[std::size_t(y) * std::size_t(width_) + std::size_t(x + s)]);
-        if (y + s < height_) {
-          m = std::max(m, prev[std::size_t(y + s) * std::size_t(width_) + std::size_t(x)]);
-          if (x + s < width_) m = std::max(m, prev[std::size_t(y + s) * std::size_t(width_) + std::size_t(x + s)]);
-        }
-        next[std::size_t(y) * std::size_t(width_) + std::size_t(x)] = m;
-      }
+    for (int y = 0; y < height_; ++y) {
+      const float* in = prev.data() + std::size_t(y) * W;
+      float* out = tmp.data() + std::size_t(y) * W;
+      const int n = std::max(width_ - s, 0);
+      for (int x = 0; x < n; ++x) out[x] = std::max(in[x], in[x + s]);
+      for (int x = n; x < width_; ++x) out[x] = in[x];
+    }
+    std::vector<float> next(prev.size());
+    const int m = std::max(height_ - s, 0);
+    for (int y = 0; y < m; ++y) {
+      const float* a = tmp.data() + std::size_t(y) * W;
+      const float* b = tmp.data() + std::size_t(y + s) * W;
+      float* out = next.data() + std::size_t(y) * W;
+      for (std::size_t x = 0; x < W; ++x) out[x] = std::max(a[x], b[x]);
+    }
+    for (int y = m; y < height_; ++y)
+      std::copy_n(tmp.data() + std::size_t(y) * W, W, next.data() + std::size_t(y) * W);
     pyramid_.push_back(std::move(next));
   }
 }

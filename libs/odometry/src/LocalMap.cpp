@@ -19,16 +19,22 @@ void LocalMap::insert(const Points2& points_base, const common::Pose2& T_odom_ba
 
 std::shared_ptr<const MatchTarget> LocalMap::merge(const Eigen::Vector2d& centre) {
   // One point per voxel, the oldest first: older points anchor the map.
+  std::size_t total = 0;
+  for (const auto& sc : scans_) total += sc.points_odom.size();
   std::unordered_set<std::uint64_t> seen;
+  seen.reserve(total);
   Points2 pts;
   std::vector<Eigen::Vector2d> normals;
   std::vector<Eigen::Vector2d*> origin;  // where each merged point's normal is stored
+  pts.reserve(total);
+  normals.reserve(total);
+  origin.reserve(total);
   const double inv = 1.0 / limits_.voxel_m;
   for (auto& sc : scans_) {
     if ((sc.T_odom_base.translation() - centre).norm() > limits_.radius_m) continue;
     for (std::size_t i = 0; i < sc.points_odom.size(); ++i) {
       const Eigen::Vector2d& p = sc.points_odom[i];
-      if ((p - centre).norm() > limits_.radius_m) continue;
+      if ((p - centre).squaredNorm() > limits_.radius_m * limits_.radius_m) continue;
       const auto ix = static_cast<std::int32_t>(std::floor(p.x() * inv));
       const auto iy = static_cast<std::int32_t>(std::floor(p.y() * inv));
       if (!seen.insert((std::uint64_t(std::uint32_t(ix)) << 32) | std::uint32_t(iy)).second) continue;

@@ -101,3 +101,32 @@ TEST(LikelihoodGrid, HugePointSetsGetCoarserCellsNotGigabytes) {
   EXPECT_DOUBLE_EQ(small.resolution(), 0.05);
   EXPECT_GT(small.at(0, small.cellOf({10.0, 5.0}).x(), small.cellOf({10.0, 5.0}).y()), 0.99f);
 }
+
+// Every pyramid level is the maximum of level 0 over the 2^h x 2^h cells
+// starting at each cell (clipped at the border), and level 0 is the stamped
+// Gaussian: 1 at each point's cell, exp(-d^2 / 2 sigma^2) of the cell offset
+// around it, 0 well beyond 3 sigma of every point.
+TEST(LikelihoodGrid, PyramidLevelsAreBlockMaximaOfTheField) {
+  const Points2 pts = sampleWalls(room(), 0.07);
+  const double res = 0.1, sigma = 0.1;
+  const LikelihoodGrid g(pts, res, sigma, 0.5, 5);
+  ASSERT_EQ(g.levels(), 5);
+  const Eigen::Vector2i lo = (g.cellOf(pts.front()) - Eigen::Vector2i::Constant(40)).cwiseMax(0);
+  const Eigen::Vector2i hi = g.cellOf(pts.front()) + Eigen::Vector2i::Constant(40);
+  for (const auto& p : pts) EXPECT_FLOAT_EQ(g.at(0, g.cellOf(p).x(), g.cellOf(p).y()), 1.0f);
+  for (int h = 1; h < g.levels(); ++h)
+    for (int y = lo.y(); y <= hi.y(); y += 3)
+      for (int x = lo.x(); x <= hi.x(); x += 3) {
+        float m = 0.f;
+        for (int dy = 0; dy < (1 << h); ++dy)
+          for (int dx = 0; dx < (1 << h); ++dx) m = std::max(m, g.at(0, x + dx, y + dy));
+        ASSERT_EQ(g.at(h, x, y), m) << "level " << h << " cell " << x << "," << y;
+      }
+  // Offsets from an isolated point: the kernel, and nothing beyond 3 sigma.
+  const LikelihoodGrid one(Points2{{0.0, 0.0}}, res, sigma, 1.0, 2);
+  const Eigen::Vector2i o = one.cellOf({0.0, 0.0});
+  EXPECT_FLOAT_EQ(one.at(0, o.x() + 1, o.y() + 2), float(std::exp(-0.5 * 5 * res * res / (sigma * sigma))));
+  EXPECT_FLOAT_EQ(one.at(0, o.x() - 3, o.y()), float(std::exp(-0.5 * 9 * res * res / (sigma * sigma))));
+  EXPECT_EQ(one.at(0, o.x() - 6, o.y()), 0.f);
+  EXPECT_EQ(one.at(0, o.x(), o.y() + 6), 0.f);
+}

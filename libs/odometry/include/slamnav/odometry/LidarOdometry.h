@@ -113,6 +113,7 @@ class LidarOdometry {
   mutable std::unique_ptr<LikelihoodGrid> recovery_grid_;  ///< of the current local map near the prior, lazily
   mutable Eigen::Vector2d recovery_centre_ = Eigen::Vector2d::Zero();
   mutable double recovery_reach_m_ = 0.0;  ///< the grid holds every map point within this of recovery_centre_
+  mutable int recovery_grid_age_ = 0;      ///< map insertions since the recovery grid was built
   common::Pose2 T_odom_base_;
   common::Pose2 last_delta_;  ///< previous frame-to-frame motion (constant-velocity model)
   double last_dt_s_ = 0.0;
