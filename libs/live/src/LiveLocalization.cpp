@@ -1,6 +1,7 @@
 #include "slamnav/live/LiveLocalization.h"
 
 #include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/obs/CObservationOdometry.h>
 
 #include <cstdio>
 #include <ctime>
@@ -10,6 +11,7 @@
 #include "slamnav/odometry/ScanConversion.h"
 #include "slamnav/odometry/ScanPreprocessor.h"
 #include "slamnav/planning/MrptGridAdapter.h"
+#include "slamnav/sim/DiffDriveRobot.h"
 #include "slamnav/sim/WorldMap.h"
 
 namespace slamnav::live {
@@ -43,6 +45,11 @@ void LiveLocalization::add(const io::Measurement& m) {
     }
     have_odometry_ = true;
     odom_latest_ = *m.odometry;
+    odom_latest_stamp_s_ = m.stamp_s;
+    const auto* o = dynamic_cast<const mrpt::obs::CObservationOdometry*>(m.obs.get());
+    odom_velocity_ = o && o->hasVelocities ? std::optional<std::pair<double, double>>(
+                                                 {o->velocityLocal.vx, o->velocityLocal.omega})
+                                           : std::nullopt;
   }
   if (m.kind != io::SensorKind::Scan2D) return;
   if (options_.scan_label.empty()) options_.scan_label = m.label;
@@ -72,7 +79,9 @@ void LiveLocalization::addScan(const io::Measurement& m) {
   have_estimate_ = true;
   T_odom_at_scan_ = T_odom;
   if (!odom_latest_) odom_latest_ = T_odom;
-  scan_points_.assign(points.begin(), points.end());
+  // The navigator's obstacles: every return (as the simulator's senseObstacles gives), not the decimated set.
+  pp.decimation = "none";
+  scan_points_ = odometry::preprocessScan(polar, pp);
   const double cpu = threadCpuMs() - cpu0;
 
   ++stats_.scans;
@@ -104,9 +113,17 @@ void LiveLocalization::addScan(const io::Measurement& m) {
     trajectory_.emplace_back(m.stamp_s, T);
 }
 
-std::optional<common::Pose2> LiveLocalization::poseNow() const {
+std::optional<common::Pose2> LiveLocalization::poseNow(std::optional<double> now_s) const {
   if (!have_estimate_ || !last_.valid()) return std::nullopt;
-  return last_.T_map_base * common::between(T_odom_at_scan_, odom_latest_ ? *odom_latest_ : T_odom_at_scan_);
+  common::Pose2 T_odom_now = odom_latest_ ? *odom_latest_ : T_odom_at_scan_;
+  // The stream's latency (reorder window), bridged with the odometry's own velocity when its stamps
+  // are on the caller's clock (a live device; never a replayed log).
+  if (now_s && odom_velocity_ && odom_latest_) {
+    const double dt = *now_s - odom_latest_stamp_s_;
+    if (dt > 0 && dt <= kMaxExtrapolationS)
+      T_odom_now = sim::integrateArc(T_odom_now, odom_velocity_->first, odom_velocity_->second, dt);
+  }
+  return last_.T_map_base * common::between(T_odom_at_scan_, T_odom_now);
 }
 
 std::vector<Eigen::Vector2d> LiveLocalization::obstaclesNow() const {

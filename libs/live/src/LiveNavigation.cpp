@@ -55,15 +55,13 @@ std::size_t LiveNavigation::arrived() const {
 }
 
 void LiveNavigation::startGoal(double now_s) {
-  // A goal starts once the localizer tracks (not merely a first, unconfirmed pose).
-  const auto* est = loc_.last();
-  const bool tracking = est && est->state == navigation::LocalizationState::Tracking;
-  const auto pose = tracking ? loc_.poseNow() : std::nullopt;
+  // A goal starts once the localizer has a pose (tracking or degraded, not lost).
+  const auto pose = loc_.poseNow();
   if (!pose) {
     if (waiting_since_s_ < 0) waiting_since_s_ = now_s;
     if (now_s - waiting_since_s_ > kWaitForLocalizationS)
       endGoal("failed", "localization not available",
-              "the localizer did not track within " + std::to_string(int(kWaitForLocalizationS)) + " s", now_s);
+              "no localized pose within " + std::to_string(int(kWaitForLocalizationS)) + " s", now_s);
     return;
   }
   waiting_since_s_ = -1;

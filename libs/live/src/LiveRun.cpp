@@ -1,5 +1,7 @@
 #include "slamnav/live/LiveRun.h"
 
+#include <mrpt/core/Clock.h>
+
 #include <chrono>
 #include <cmath>
 
@@ -84,7 +86,7 @@ class Run {
       if (!opt.goals.empty()) {
         if (!base_)
           throw common::ConfigError(cfg_path(), "base", "type", "navigation (--goal) needs a robot base (type = sim)");
-        base_->adapter.setPoseSource([this] { return loc_->poseNow(); });
+        base_->adapter.setPoseSource([this] { return loc_->poseNow(mrpt::Clock::nowDouble()); });
         base_->adapter.setObstacleSource([this] { return loc_->obstaclesNow(); });
         nav_ = std::make_unique<LiveNavigation>(*cfg.navigation, cfg.robot, cfg.live, map, opt.goals, base_->adapter,
                                                 *loc_, base_->sim);

@@ -16,6 +16,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "slamnav/common/Pose2.h"
@@ -55,9 +56,12 @@ class LiveLocalization : public slam::MapSession {
   std::string summary() const override;
 
   /// T_map_base now: the last localized pose moved by the odometry received
-  /// since; nullopt before the first scan or while lost.
-  std::optional<common::Pose2> poseNow() const;
-  /// The last scan's points (decimated) in the current base frame.
+  /// since; nullopt before the first scan or while lost. With `now_s` (the
+  /// devices' clock, seconds) the newest odometry is extrapolated with its
+  /// measured velocity over the stream's latency (at most kMaxExtrapolationS).
+  std::optional<common::Pose2> poseNow(std::optional<double> now_s = std::nullopt) const;
+  static constexpr double kMaxExtrapolationS = 0.25;
+  /// The last scan's returns (every one within the localizer's range limits) in the current base frame.
   std::vector<Eigen::Vector2d> obstaclesNow() const;
   /// Last estimate (nullptr before the first scan).
   const navigation::LocalizationEstimate* last() const { return have_estimate_ ? &last_ : nullptr; }
@@ -73,8 +77,10 @@ class LiveLocalization : public slam::MapSession {
   std::unique_ptr<navigation::Localizer> localizer_;
   slam::WheelOdometryTracker wheel_;
   std::optional<common::Pose2> odom_latest_;  ///< newest odometry pose received
+  double odom_latest_stamp_s_ = 0;
+  std::optional<std::pair<double, double>> odom_velocity_;  ///< its measured (v, w), when it has them
   common::Pose2 T_odom_at_scan_;              ///< odometry of the last scan
-  std::vector<Eigen::Vector2d> scan_points_;  ///< of the last scan, base frame then
+  std::vector<Eigen::Vector2d> scan_points_;  ///< every return of the last scan, base frame then
   navigation::LocalizationEstimate last_;
   bool have_estimate_ = false, have_odometry_ = false;
   LocalizationStats stats_;
