@@ -65,7 +65,7 @@ std::size_t KeyframeGraph3D::addKeyframe(double stamp_s, const Eigen::Isometry3d
       if (imu && imu->dt_s > 0) {
         imu::ImuFactorKeys keys{poseKey(k - 1), velocityKey(k - 1), biasKey(k - 1),
                                 poseKey(k),     velocityKey(k),     biasKey(k)};
-        opt_.addFactor(std::make_shared<imu::ImuFactor>(keys, *imu, p_.noise, p_.gravity_mps2));
+        opt_.addFactor(std::make_shared<imu::ImuFactor>(keys, *imu, p_.noise, p_.gravity_mps2, imu_lever_));
         ++counts_.imu;
       }
     }

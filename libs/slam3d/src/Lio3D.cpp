@@ -4,11 +4,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 
 #include "slamnav/backend/RobustKernel.h"
 #include "slamnav/odometry3d/Deskew.h"
 #include "slamnav/odometry3d/Preprocess3D.h"
 #include "slamnav/odometry3d/Target3D.h"
+#include "slamnav/slam3d/EdgeInformation.h"
 #include "slamnav/slam3d/GnssAlignment.h"
 
 namespace slamnav::slam3d {
@@ -19,6 +21,12 @@ namespace {
 constexpr std::size_t kMaxWarnings = 50;
 constexpr double kVelocityWindowS = 0.3;
 
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
 KeyframeGraph3DParams graphParams(const Lio3DConfig& c) {
   KeyframeGraph3DParams g;
   g.incremental = c.incremental;
@@ -28,15 +36,20 @@ KeyframeGraph3DParams graphParams(const Lio3DConfig& c) {
   return g;
 }
 
-/// Symmetric, eigenvalues clamped to [floor, cap].
-Matrix6d clampInformation(const Matrix6d& info, double floor, double cap) {
-  const Matrix6d S = 0.5 * (info + info.transpose());
-  Eigen::SelfAdjointEigenSolver<Matrix6d> es(S);
-  if (es.info() != Eigen::Success || !S.allFinite()) return Matrix6d::Identity() * floor;
-  const Eigen::Matrix<double, 6, 1> ev = es.eigenvalues().cwiseMax(floor).cwiseMin(cap);
-  return es.eigenvectors() * ev.asDiagonal() * es.eigenvectors().transpose();
-}
 }  // namespace
+
+double Lio3DStats::sweepSecondsQuantile(double q) const {
+  std::uint64_t n = 0;
+  for (auto c : sweep_ms_histogram) n += c;
+  if (n == 0) return 0.0;
+  const double want = q * double(n);
+  std::uint64_t acc = 0;
+  for (std::size_t i = 0; i < sweep_ms_histogram.size(); ++i) {
+    acc += sweep_ms_histogram[i];
+    if (double(acc) >= want) return (double(i) + 1.0) / 2000.0;  // upper edge of the bin
+  }
+  return sweep_seconds_max;
+}
 
 Lio3D::Lio3D(const Lio3DConfig& cfg)
     : cfg_(cfg),
@@ -52,8 +65,12 @@ void Lio3D::warn(const std::string& w) {
   if (stats_.warnings.size() < kMaxWarnings) stats_.warnings.push_back(w);
 }
 
-std::optional<std::string> Lio3D::addImu(const imu::ImuSample& s) {
+std::optional<std::string> Lio3D::addImu(const imu::ImuSample& s, const Eigen::Vector3d& lever_base) {
   if (!cfg_.lio.use_imu) return std::nullopt;
+  if (lever_base != imu_lever_) {
+    imu_lever_ = lever_base;
+    graph_->setImuLever(lever_base);
+  }
   auto problem = imu_.add(s);
   if (problem) warn(*problem);
   drain(false);
@@ -115,7 +132,8 @@ odometry3d::SweepMotion Lio3D::sweepMotion(const Cloud3& c) {
 }
 
 Matrix6d Lio3D::odometryInformation(const Matrix6d& info) const {
-  return clampInformation(info * cfg_.lio.odometry_information_scale, 1.0, cfg_.lio.max_odometry_information);
+  return edgeInformation(info, cfg_.lio.odometry_information_scale, cfg_.lio.odometry_sigma_translation_m,
+                         cfg_.lio.odometry_sigma_rotation_rad);
 }
 
 void Lio3D::addSweep(const Cloud3& sweep) {
@@ -139,6 +157,7 @@ void Lio3D::drain(bool all) {
 
 SweepResult Lio3D::processSweep(const Cloud3& sweep) {
   const auto t_start = std::chrono::steady_clock::now();
+  const double cpu_start = threadCpuSeconds();
   ++stats_.sweeps;
   const double stamp = sweep.stamp_s;
   if (!first_sweep_s_) first_sweep_s_ = stamp;
@@ -212,8 +231,12 @@ SweepResult Lio3D::processSweep(const Cloud3& sweep) {
   }
   out.local_map_points = odo_.localMapSize();
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  out.cpu_seconds = threadCpuSeconds() - cpu_start;
   stats_.sweep_seconds_sum += out.seconds;
+  stats_.sweep_cpu_seconds_sum += out.cpu_seconds;
   stats_.sweep_seconds_max = std::max(stats_.sweep_seconds_max, out.seconds);
+  ++stats_.sweep_ms_histogram[std::min<std::size_t>(stats_.sweep_ms_histogram.size() - 1,
+                                                     std::size_t(out.cpu_seconds * 2000.0))];
   imu_.dropBefore(stamp - 2.0 * std::max(1.0, cfg_.keyframes.max_interval_s));
   return out;
 }
@@ -223,12 +246,14 @@ void Lio3D::addKeyframe(const Cloud3& cloud, const Eigen::Isometry3d& T_odom_bas
   std::optional<imu::PreintegratedImu> pre;
   Eigen::Isometry3d guess = T_map_odom0_ * T_odom_base, rel = Eigen::Isometry3d::Identity();
   Matrix6d info = Matrix6d::Identity();
-  Eigen::Vector3d v_map = T_map_odom0_.linear() * v_odom_;
+  // The velocity variables are the IMU point's: v_base + R (omega x lever).
+  const Eigen::Vector3d v_lever_odom = T_odom_base.linear() * w_base_.cross(imu_lever_);
+  Eigen::Vector3d v_map = T_map_odom0_.linear() * (v_odom_ + v_lever_odom);
   if (k > 0) {
     rel = kf_T_odom_[k - 1].inverse() * T_odom_base;
     const Eigen::Isometry3d prev_map = graph_->pose(k - 1);
     guess = prev_map * rel;
-    v_map = prev_map.linear() * kf_T_odom_[k - 1].linear().transpose() * v_odom_;
+    v_map = prev_map.linear() * kf_T_odom_[k - 1].linear().transpose() * (v_odom_ + v_lever_odom);
     // Odometry edge information: the registration's, clamped (it sizes a scan-to-map match, not the
     // drift between keyframes, so a cap keeps the graph from trusting it absolutely).
     info = odometryInformation(last_information_);
@@ -348,7 +373,8 @@ void Lio3D::searchLoop(std::size_t k) {
   if (rec.accepted) {
     rec.reason = "accepted";
     graph_->addLoop(j, k, r.T_target_source,
-                    clampInformation(r.information * cfg_.loop.information_scale, 1.0, cfg_.lio.max_odometry_information),
+                    edgeInformation(r.information, cfg_.loop.information_scale, cfg_.loop.sigma_translation_m,
+                                    cfg_.loop.sigma_rotation_rad),
                     backend::makeRobustKernel(cfg_.loop.kernel, cfg_.loop.kernel_width));
     graph_->update();
     ++stats_.loops_accepted;

@@ -2,6 +2,9 @@
 
 #include <mrpt/obs/CObservationIMU.h>
 
+#include <unistd.h>
+
+#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -14,6 +17,24 @@
 namespace slamnav::slam3d {
 
 using io::SensorKind;
+
+namespace {
+constexpr std::size_t kMemorySampleSweeps = 50;
+
+/// Resident set size now (Linux /proc/self/statm), 0 when unavailable.
+double currentRssMiB() {
+  std::ifstream in("/proc/self/statm");
+  long pages = 0, resident = 0;
+  if (!(in >> pages >> resident)) return 0.0;
+  return double(resident) * double(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+}  // namespace
+
+void Lio3DSession::sampleMemory() {
+  const std::size_t n = lio_.stats().sweeps;
+  if (!memory_.empty() && memory_.back().sweep == n) return;
+  memory_.push_back({n, lio_.localMapPoints(), lio_.stats().keyframes, currentRssMiB()});
+}
 
 Lio3DSession::Lio3DSession(const Lio3DConfig& cfg, const io::IngestParams&, std::string out_dir)
     : cfg_(cfg),
@@ -36,14 +57,14 @@ void Lio3DSession::add(const io::Measurement& m) {
       ++imu_without_data_;
       return;
     }
-    const Eigen::Matrix3d R = m.T_base_sensor.linear();  // IMU at the base origin (lever arm not modelled)
+    const Eigen::Matrix3d R = m.T_base_sensor.linear();  // axes into base; the lever arm goes to the IMU factors
     imu::ImuSample s;
     s.stamp_s = m.stamp_s;
     s.gyro_radps = R * Eigen::Vector3d(o->get(IMU_WX), o->get(IMU_WY), o->get(IMU_WZ));
     s.accel_mps2 = R * Eigen::Vector3d(o->get(IMU_X_ACC), o->get(IMU_Y_ACC), o->get(IMU_Z_ACC));
     if (imu_samples_++ == 0) first_imu_s_ = m.stamp_s;
     last_imu_s_ = m.stamp_s;
-    lio_.addImu(s);
+    lio_.addImu(s, m.T_base_sensor.translation());
     return;
   }
   if (m.kind == SensorKind::Gnss && accept(m, gnss_label_)) {
@@ -77,11 +98,16 @@ void Lio3DSession::add(const io::Measurement& m) {
   if (lio_.stats().sweeps == 0) first_sweep_s_ = m.stamp_s;
   last_sweep_s_ = m.stamp_s;
   lio_.addSweep(odometry3d::transformCloud(c, m.T_base_sensor));
+  if (lio_.stats().sweeps >= next_memory_sample_) {
+    sampleMemory();
+    next_memory_sample_ = lio_.stats().sweeps + kMemorySampleSweeps;
+  }
 }
 
 common::Json Lio3DSession::finish(const slam::RunInfo& info) {
   const auto t0 = std::chrono::steady_clock::now();
   lio_.finish();
+  sampleMemory();
   writeLio3DOutputs(out_dir_, lio_, cfg_.lio.map_voxel_m);
   slam::RunInfo done = info;
   done.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -137,6 +163,27 @@ common::Json Lio3DSession::report(const slam::RunInfo& info) const {
   j["final_termination"] = s.final_termination;
   j["sweep_seconds_mean"] = s.sweeps ? s.sweep_seconds_sum / double(s.sweeps) : 0.0;
   j["sweep_seconds_max"] = s.sweep_seconds_max;
+  j["sweep_cpu_seconds_mean"] = s.sweeps ? s.sweep_cpu_seconds_sum / double(s.sweeps) : 0.0;
+  j["sweep_cpu_seconds_p95"] = s.sweepSecondsQuantile(0.95);
+  // Memory over the run: first / middle / last sample (flat keys for scripts) and every sample.
+  common::Json mem = common::Json::array();
+  for (const auto& m : memory_) {
+    common::Json o = common::Json::object();
+    o["sweep"] = m.sweep;
+    o["local_map_points"] = m.local_map_points;
+    o["keyframes"] = m.keyframes;
+    o["rss_mib"] = m.rss_mib;
+    mem.push(o);
+  }
+  j["memory_samples"] = mem;
+  if (!memory_.empty()) {
+    const MemorySample* at[3] = {&memory_.front(), &memory_[memory_.size() / 2], &memory_.back()};
+    const char* name[3] = {"first", "mid", "last"};
+    for (int i = 0; i < 3; ++i) {
+      j[std::string("local_map_points_") + name[i]] = at[i]->local_map_points;
+      j[std::string("rss_mib_") + name[i]] = at[i]->rss_mib;
+    }
+  }
   j["seconds"] = info.seconds;
   j["sweeps_per_second"] = info.seconds > 0 ? double(s.sweeps) / info.seconds : 0.0;
   j["peak_rss_mib"] = common::peakRssMiB();

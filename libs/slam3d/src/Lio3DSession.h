@@ -7,6 +7,7 @@
 #include <chrono>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "slamnav/io/GnssFix.h"
 #include "slamnav/io/IngestParams.h"
@@ -36,6 +37,14 @@ class Lio3DSession : public slam::MapSession {
   std::size_t imu_samples_ = 0;
   double first_imu_s_ = 0, last_imu_s_ = 0, first_sweep_s_ = 0, last_sweep_s_ = 0;
   double seconds_ = 0;
+  /// Memory over the run, every kMemorySampleSweeps processed sweeps (and at the end).
+  struct MemorySample {
+    std::size_t sweep, local_map_points, keyframes;
+    double rss_mib;
+  };
+  void sampleMemory();
+  std::vector<MemorySample> memory_;
+  std::size_t next_memory_sample_ = 50;  // the first sample once the map has started
 };
 
 }  // namespace slamnav::slam3d

@@ -1,11 +1,16 @@
 // Benchmark of the 3D lidar-inertial pipeline on the simulated sequences:
 // `slamnav map --config ini/lio-3d.ini` with [lio3d] switched between lidar
-// only, + IMU, + IMU + loop closure and + IMU + GPS + loop closure, on the
-// same rawlogs in one run: KITTI relative translational error (100..800 m
-// segments), SE(3)-aligned ATE, per-sweep time and rate, peak RSS and the
-// largest local map. Writes the `lio3d` section of docs/benchmarks.md.
+// only, + IMU, + IMU + loop closure and + IMU + GPS + loop closure, and the
+// peer, frame-to-frame PCL NDT / ICP odometry, on the same rawlogs in one run:
+// KITTI relative translational error (100..800 m segments), SE(3)-aligned
+// ATE, per-sweep time (mean, p95) and rate, ratios to the peer, memory over
+// the run (local map and RSS at the first / middle / last sample). Writes the
+// `lio3d` section of docs/benchmarks.md.
 //
-//   bench_lio3d [--data DIR] [--sequences parking,campus,...] [--no-write]
+//   bench_lio3d [--data DIR] [--sequences parking,corridor,campus,aggressive] [--peers ndt,icp]
+//               [--configs 0,1,2,3 (lidar only, + IMU, + IMU + loops, + IMU + GPS + loops)] [--no-write]
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -16,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "PclBaseline.h"
 #include "slamnav/common/MarkedSection.h"
 #include "slamnav/eval/AbsoluteTrajectoryError.h"
 #include "slamnav/eval/KittiRelativeError.h"
@@ -62,22 +68,63 @@ struct Config {
   const char* name;
   bool imu, gnss, loop;
 };
+struct Row {
+  std::string seq, config;
+  double sweeps = NAN, kitti = NAN, ate = NAN, ate_max = NAN, loops = NAN, gps = NAN, ms = NAN, p95 = NAN;
+  std::size_t segments = 0;
+  double map_first = NAN, map_mid = NAN, map_last = NAN, rss_first = NAN, rss_mid = NAN, rss_last = NAN;
+  bool peer = false;
+  std::string note;
+};
+std::string fmt(const char* f, double v) {
+  if (!std::isfinite(v)) return "–";
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+void score(Row& r, const eval::Trajectory& est, const eval::Trajectory& gt) {
+  if (est.size() < 2) return;
+  eval::AteParams ap;
+  ap.alignment = eval::Alignment::Se3;
+  const eval::AteResult ate = eval::computeAte(est, gt, ap);
+  const eval::KittiResult k = eval::computeKittiError(est, gt);
+  r.ate = ate.translation_m.rmse;
+  r.ate_max = ate.translation_m.max;
+  r.kitti = k.segments ? k.translation_pct : NAN;
+  r.segments = k.segments;
+}
+/// Memory flat: the local map and RSS grow by less than 20 % (and 30 MiB) from the middle to the last sample.
+std::string flat(const Row& r) {
+  if (!std::isfinite(r.map_last)) return "–";
+  const bool map_ok = r.map_last <= 1.2 * r.map_mid + 1000;
+  const bool rss_ok = r.rss_last <= 1.2 * r.rss_mid || r.rss_last - r.rss_mid < 30;
+  return map_ok && rss_ok ? "yes" : (map_ok ? "map yes, RSS no" : "no");
+}
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string data = "/tmp/lio3d-bench";
-  std::vector<std::string> sequences = {"parking", "campus"};
+  std::vector<std::string> sequences = {"parking", "corridor", "campus", "aggressive"};
+  std::vector<std::string> peers = {"ndt", "icp"};
   bool write = true;
+  std::vector<std::string> only_configs;  ///< indices into configs (empty: all)
+  auto split = [](const std::string& s) {
+    std::vector<std::string> v;
+    std::stringstream ss(s);
+    for (std::string x; std::getline(ss, x, ',');)
+      if (!x.empty()) v.push_back(x);
+    return v;
+  };
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--data" && i + 1 < argc) data = argv[++i];
-    else if (a == "--sequences" && i + 1 < argc) {
-      sequences.clear();
-      std::stringstream ss(argv[++i]);
-      for (std::string s; std::getline(ss, s, ',');) sequences.push_back(s);
-    } else if (a == "--no-write") write = false;
+    else if (a == "--sequences" && i + 1 < argc) sequences = split(argv[++i]);
+    else if (a == "--peers" && i + 1 < argc) peers = split(argv[++i]);
+    else if (a == "--configs" && i + 1 < argc) only_configs = split(argv[++i]);
+    else if (a == "--no-write") write = false;
     else {
-      std::cerr << "usage: bench_lio3d [--data DIR] [--sequences parking,campus,...] [--no-write]\n";
+      std::cerr << "usage: bench_lio3d [--data DIR] [--sequences parking,corridor,campus,aggressive] [--peers ndt,icp] "
+                   "[--no-write]\n";
       return 2;
     }
   }
@@ -86,9 +133,7 @@ int main(int argc, char** argv) {
                                        {"+ IMU", true, false, false},
                                        {"+ IMU + loops", true, false, true},
                                        {"+ IMU + GPS + loops", true, true, true}};
-  std::ostringstream table;
-  table << "| sequence | configuration | sweeps | KITTI t-err % (segments) | ATE RMSE m (SE3) | ATE max m | loops | GPS factors "
-           "| ms / sweep (mean) | Hz | peak RSS MiB | max local map pts |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::vector<Row> rows;
   for (const auto& seq : sequences) {
     const std::string log = data + "/3d-" + seq + ".rawlog";
     if (!fs::exists(log)) {
@@ -100,8 +145,12 @@ int main(int argc, char** argv) {
     }
     const eval::Trajectory gt = eval::readTum(log + ".gt.tum");
     const bool has_gps = std::regex_search(read(log + ".effective.ini"), std::regex("\\[gps\\][^\\[]*\nenabled = true"));
-    for (const auto& c : configs) {
+    for (std::size_t ci = 0; ci < configs.size(); ++ci) {
+      const Config& c = configs[ci];
       if (c.gnss && !has_gps) continue;
+      if (!only_configs.empty() &&
+          std::find(only_configs.begin(), only_configs.end(), std::to_string(ci)) == only_configs.end())
+        continue;
       const std::string out = data + "/out-" + seq + "-" + std::to_string(c.imu) + std::to_string(c.gnss) +
                               std::to_string(c.loop);
       fs::create_directories(out);
@@ -110,36 +159,91 @@ int main(int argc, char** argv) {
       std::cout << seq << " / " << c.name << " ..." << std::flush;
       const int rc = run("map --config " + ini + " --input " + log + " --out " + out);
       const std::string rep = read(out + "/report.json");
-      const eval::Trajectory est = eval::readTum(out + "/trajectory.tum");
-      eval::AteParams ap;
-      ap.alignment = eval::Alignment::Se3;
-      const eval::AteResult ate = eval::computeAte(est, gt, ap);
-      const eval::KittiResult k = eval::computeKittiError(est, gt);
-      const double ms = 1000.0 * number(rep, "sweep_seconds_mean");
-      char row[512];
-      std::snprintf(row, sizeof row, "| %s | %s | %.0f | %.2f (%zu) | %.3f | %.3f | %.0f | %.0f | %.1f | %.1f | %.0f | %.0f |\n",
-                    seq.c_str(), c.name, number(rep, "sweeps"), k.translation_pct, k.segments,
-                    ate.translation_m.rmse, ate.translation_m.max, number(rep, "loops_accepted"),
-                    number(rep, "gnss_factors"), ms, 1000.0 / ms, number(rep, "peak_rss_mib"),
-                    number(rep, "max_local_map_points"));
-      table << row;
-      std::cout << " rc " << rc << (flag(rep, "complete") ? "" : " (incomplete)") << "\n" << row;
+      Row r;
+      r.seq = seq;
+      r.config = c.name;
+      score(r, eval::readTum(out + "/trajectory.tum"), gt);
+      r.sweeps = number(rep, "sweeps");
+      r.loops = number(rep, "loops_accepted");
+      r.gps = number(rep, "gnss_factors");
+      r.ms = 1000.0 * number(rep, "sweep_cpu_seconds_mean");
+      r.p95 = 1000.0 * number(rep, "sweep_cpu_seconds_p95");
+      r.map_first = number(rep, "local_map_points_first");
+      r.map_mid = number(rep, "local_map_points_mid");
+      r.map_last = number(rep, "local_map_points_last");
+      r.rss_first = number(rep, "rss_mib_first");
+      r.rss_mid = number(rep, "rss_mib_mid");
+      r.rss_last = number(rep, "rss_mib_last");
+      if (rc != 0 || !flag(rep, "complete")) r.note = "rc " + std::to_string(rc) + (flag(rep, "complete") ? "" : ", incomplete");
+      std::cout << " rc " << rc << ": KITTI " << fmt("%.2f", r.kitti) << " %, ATE " << fmt("%.3f", r.ate) << " m, "
+                << fmt("%.1f", r.ms) << " ms/sweep\n";
+      rows.push_back(r);
     }
+    for (const auto& peer : peers) {
+      std::cout << seq << " / PCL " << peer << " f2f ..." << std::flush;
+      Row r;
+      r.seq = seq;
+      r.config = "PCL " + std::string(peer == "ndt" ? "NDT" : "ICP") + " f2f (peer)";
+      r.peer = true;
+      try {
+        const bench::PclBaselineResult b = bench::runPclBaseline(log, peer);
+        score(r, b.trajectory, gt);
+        r.sweeps = double(b.sweeps);
+        r.ms = 1000.0 * b.seconds_mean;
+        r.p95 = 1000.0 * b.seconds_p95;
+        if (b.failed) r.note = std::to_string(b.failed) + " not converged";
+      } catch (const std::exception& e) {
+        r.note = e.what();
+      }
+      std::cout << " KITTI " << fmt("%.2f", r.kitti) << " %, ATE " << fmt("%.3f", r.ate) << " m, " << fmt("%.1f", r.ms)
+                << " ms/sweep\n";
+      rows.push_back(r);
+    }
+  }
+  std::ostringstream table;
+  table << "| sequence | configuration | sweeps | KITTI t-err % (segments) | ATE RMSE m (SE3) | ATE max m | t-err / best "
+           "peer | loops | GPS factors | ms / sweep mean | p95 | Hz | Hz / best peer | local map pts first / mid / last "
+           "| RSS MiB first / mid / last | flat? |\n"
+           "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const Row& r : rows) {
+    double best_kitti = NAN, best_hz = NAN;  // the peer with the lowest t-err on this sequence
+    for (const Row& p : rows)
+      if (p.peer && p.seq == r.seq && std::isfinite(p.kitti) && !(p.kitti >= best_kitti)) {
+        best_kitti = p.kitti;
+        best_hz = 1000.0 / p.ms;
+      }
+    const double hz = 1000.0 / r.ms;
+    table << "| " << r.seq << " | " << r.config << (r.note.empty() ? "" : " (" + r.note + ")") << " | "
+          << fmt("%.0f", r.sweeps) << " | " << fmt("%.2f", r.kitti) << " (" << r.segments << ") | " << fmt("%.3f", r.ate)
+          << " | " << fmt("%.3f", r.ate_max) << " | " << (r.peer ? "–" : fmt("%.2f×", r.kitti / best_kitti)) << " | "
+          << (r.peer ? "–" : fmt("%.0f", r.loops)) << " | " << (r.peer ? "–" : fmt("%.0f", r.gps)) << " | "
+          << fmt("%.1f", r.ms) << " | " << fmt("%.1f", r.p95) << " | " << fmt("%.1f", hz) << " | "
+          << (r.peer ? "–" : fmt("%.2f×", hz / best_hz)) << " | "
+          << (r.peer ? "–" : fmt("%.0f", r.map_first) + " / " + fmt("%.0f", r.map_mid) + " / " + fmt("%.0f", r.map_last))
+          << " | "
+          << (r.peer ? "–" : fmt("%.0f", r.rss_first) + " / " + fmt("%.0f", r.rss_mid) + " / " + fmt("%.0f", r.rss_last))
+          << " | " << (r.peer ? "–" : flat(r)) << " |\n";
   }
   std::ostringstream section;
   section << "## 3D lidar-inertial SLAM (simulated sequences)\n\n"
           << "`slamnav map --config ini/lio-3d.ini` on the `slamnav simulate` sequences (VLP-16 packets 10 Hz with "
-             "per-point time and motion during the sweep, IMU 200 Hz with bias random walk, GPS 5 Hz with 2 % outliers "
-             "on campus), [lio3d] use_imu / use_gnss / loop_closure switched per row, everything else as shipped. "
+             "per-point time and motion during the sweep, IMU 200 Hz with bias random walk, GPS 5 Hz with outliers "
+             "on campus), [lio3d] use_imu / use_gnss / loop_closure switched per row, everything else as shipped; "
+             "beside it in the same run the peer: frame-to-frame PCL 1.13 NDT (resolution 1 m) / ICP (1 m pairing) "
+             "odometry on the same decoded, base-frame, preprocessed sweeps (no IMU, no deskew). "
              "KITTI t-err: the devkit's relative translational error over 100..800 m ground-truth segments (only "
-             "lengths the sequence has). ms / sweep: wall time of the whole per-sweep step (deskew, preprocess, "
-             "registration, keyframe graph update, loop search) on this shared 2-core machine, single thread.\n\n"
-          << table.str()
-          << "\nNo PCL frame-to-frame baseline in this table (see the odometry3d section for ours vs PCL NDT/ICP "
-             "frame-to-frame on the same kind of sweeps).\n\nReproduce:\n\n```bash\n"
-             "cmake -S . -B build -DSLAMNAV_BUILD_BENCHMARKS=ON && cmake --build build -j2 --target bench_lio3d\n"
+             "lengths the sequence has). ms / sweep: thread CPU time (the machine is shared: wall time measures the "
+             "neighbours' load), ours = the whole per-sweep step (deskew, preprocess, registration, keyframe graph "
+             "update, loop search; the Velodyne decode before it is not included), the peer = preprocess + "
+             "registration; single thread. Ratios: ours / the peer with the "
+             "lowest t-err on that sequence (t-err: lower is better; Hz: higher is better). Memory: sampled every 50 "
+             "sweeps; flat = local map and RSS grow < 20 % from the middle to the last sample.\n\n"
+          << table.str() << "\nReproduce:\n\n```bash\n"
+          << "cmake -S . -B build -DSLAMNAV_BUILD_BENCHMARKS=ON && cmake --build build -j2 --target bench_lio3d\n"
              "build/bin/bench_lio3d --data /tmp/lio3d-bench --sequences ";
   for (std::size_t i = 0; i < sequences.size(); ++i) section << (i ? "," : "") << sequences[i];
+  section << " --peers ";
+  for (std::size_t i = 0; i < peers.size(); ++i) section << (i ? "," : "") << peers[i];
   section << "\n```\n";
   if (write) common::replaceMarkedSection(std::string(SLAMNAV_SOURCE_DIR) + "/docs/benchmarks.md", "lio3d", section.str());
   std::cout << section.str();

@@ -55,6 +55,10 @@ class KeyframeGraph3D {
   void addLoop(std::size_t i, std::size_t j, const Eigen::Isometry3d& T_i_j, const Matrix6d& information,
                std::shared_ptr<const backend::RobustKernel> kernel);
 
+  /// Where the IMU sits in the base frame (its samples rotated into base axes); used by the IMU
+  /// factors added after this call (velocity variables are the IMU point's velocity).
+  void setImuLever(const Eigen::Vector3d& lever_base_imu) { imu_lever_ = lever_base_imu; }
+
   backend::UpdateResult update();
   /// Batch solve of the whole graph from the current estimate; later pose() calls read its result.
   backend::OptimizeResult finalSolve(const backend::OptimizerParams& p);
@@ -77,6 +81,7 @@ class KeyframeGraph3D {
   std::vector<double> stamps_;
   std::optional<backend::PoseGraph> final_;  ///< after finalSolve
   GraphCounts counts_;
+  Eigen::Vector3d imu_lever_ = Eigen::Vector3d::Zero();
 };
 
 /// Keys: pose k = Key(k), velocity = Key(k, 'v'), bias = Key(k, 'b').

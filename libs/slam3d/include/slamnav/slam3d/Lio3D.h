@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <deque>
 #include <map>
 #include <memory>
@@ -36,7 +37,11 @@ struct Lio3DStats {
   std::size_t loop_candidates = 0, loops_accepted = 0, loops_rejected = 0;
   std::size_t max_local_map_points = 0;
   std::string static_init = "not run";  ///< StaticInitStatus name, or "no imu"
-  double sweep_seconds_sum = 0, sweep_seconds_max = 0;
+  double sweep_seconds_sum = 0, sweep_seconds_max = 0;  ///< wall time
+  double sweep_cpu_seconds_sum = 0;  ///< CPU time of the processing thread (what a loaded machine does not inflate)
+  /// Per-sweep CPU time histogram, 0.5 ms bins (the last one: everything above 2 s): bounded memory.
+  std::vector<std::uint32_t> sweep_ms_histogram = std::vector<std::uint32_t>(4001, 0);
+  double sweepSecondsQuantile(double q) const;
   double final_chi2 = 0;
   std::string final_termination;
   std::vector<std::string> warnings;  ///< first ones (IMU problems, init)
@@ -48,7 +53,8 @@ struct SweepResult {
   bool registered = false;
   bool keyframe = false;
   std::size_t local_map_points = 0;
-  double seconds = 0;
+  double seconds = 0;      ///< wall
+  double cpu_seconds = 0;  ///< CPU of this thread
 };
 
 struct LoopRecord {
@@ -63,8 +69,9 @@ class Lio3D {
   explicit Lio3D(const Lio3DConfig& cfg);
   ~Lio3D();
 
-  /// A sample in the base frame. Problems (dropped samples, gaps) are counted and returned.
-  std::optional<std::string> addImu(const imu::ImuSample& s);
+  /// A sample rotated into base axes, measured at `lever_base` (the IMU's position in the base
+  /// frame, from its sensor pose). Problems (dropped samples, gaps) are counted and returned.
+  std::optional<std::string> addImu(const imu::ImuSample& s, const Eigen::Vector3d& lever_base = Eigen::Vector3d::Zero());
   /// A GNSS fix in local ENU with its per-axis standard deviations and the
   /// antenna's position in the base frame (lever arm).
   void addGnss(double stamp_s, const Eigen::Vector3d& enu, const Eigen::Vector3d& sigma_m,
@@ -86,6 +93,8 @@ class Lio3D {
   const KeyframeGraph3D& graph() const { return *graph_; }
   const Lio3DStats& stats() const { return stats_; }
   const std::vector<LoopRecord>& loops() const { return loop_records_; }
+  /// Points in the front end's local map now.
+  std::size_t localMapPoints() const { return odo_.localMapSize(); }
 
  private:
   void initialize(double stamp_s);
@@ -134,7 +143,8 @@ class Lio3D {
   std::deque<std::size_t> gnss_pending_;  ///< keyframes waiting for a fix after their stamp
   std::vector<std::pair<std::size_t, Fix>> gnss_unaligned_;  ///< (keyframe, interpolated fix) before alignment
   std::optional<Eigen::Isometry3d> T_map_enu_;
-  Eigen::Vector3d lever_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d lever_ = Eigen::Vector3d::Zero();  ///< GNSS antenna in base
+  Eigen::Vector3d imu_lever_ = Eigen::Vector3d::Zero();  ///< IMU in base
   double last_gnss_factor_s_ = -1e18;
   std::vector<LoopRecord> loop_records_;
   std::size_t last_loop_kf_ = 0;

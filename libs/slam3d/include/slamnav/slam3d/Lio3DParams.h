@@ -22,8 +22,12 @@ struct Lio3DParams {
   double sweep_period_s = 0.1;  ///< sweep duration when points carry no time (azimuth model)
   double imu_tolerance_s = 0.05;  ///< seed 000 §2.1: the IMU must cover the sweep stamp within this
   double prior_rotation_scale = 1.0;  ///< scale of the IMU rotation prior's information (0: no prior)
-  double odometry_information_scale = 1.0;  ///< scale of the registration information on odometry edges
-  double max_odometry_information = 1e6;    ///< eigenvalue cap of an odometry edge's information
+  // Odometry edge information = ((scale H)^-1 + diag(sigma_t^2, sigma_r^2))^-1 (EdgeInformation.h):
+  // the registration Hessian H keeps its shape (degenerate directions), the sigmas are the drift
+  // per keyframe edge (simulator ground truth: 5-17 mm, 0.15-1 mrad).
+  double odometry_information_scale = 1.0;   ///< scale of the registration Hessian on odometry edges
+  double odometry_sigma_translation_m = 0.01;  ///< per-edge translation std added to the Hessian's
+  double odometry_sigma_rotation_rad = 0.001;  ///< per-edge rotation std added to the Hessian's
   double init_static_s = 1.0;   ///< IMU samples from the start used for static initialisation
   double map_voxel_m = 0.3;     ///< voxel of the written map.ply / map.pcd
 
@@ -41,10 +45,12 @@ struct Lio3DParams {
             config::positive());
     v.field("prior_rotation_scale", prior_rotation_scale, "weight of the IMU rotation prior (0 = none)",
             config::nonNegative());
-    v.field("odometry_information_scale", odometry_information_scale, "scale of odometry edge information",
-            config::positive());
-    v.field("max_odometry_information", max_odometry_information, "eigenvalue cap of odometry information",
-            config::positive());
+    v.field("odometry_information_scale", odometry_information_scale,
+            "scale of the registration Hessian on odometry edges", config::positive());
+    v.field("odometry_sigma_translation_m", odometry_sigma_translation_m,
+            "std of an odometry edge's translation (per axis) on top of the registration's", config::positive());
+    v.field("odometry_sigma_rotation_rad", odometry_sigma_rotation_rad,
+            "std of an odometry edge's rotation (per axis) on top of the registration's", config::positive());
     v.field("init_static_s", init_static_s, "IMU window for static initialisation", config::positive());
     v.field("map_voxel_m", map_voxel_m, "voxel of the written point map", config::positive());
   }
@@ -112,9 +118,14 @@ struct Loop3DParams {
   double max_fitness_m = 0.3;        ///< accept: RMS inlier distance below
   double min_overlap = 0.4;          ///< accept: fraction of points with a neighbour
   double max_correction_m = 15.0;    ///< accept: the loop moves the query less than this
-  double information_scale = 1.0;
-  std::string kernel = "dcs";
-  double kernel_width = 5.0;
+  double information_scale = 1.0;    ///< scale of the loop match Hessian
+  double sigma_translation_m = 0.05;  ///< loop edge translation std on top of the match's
+  double sigma_rotation_rad = 0.002;  ///< loop edge rotation std on top of the match's
+  // Huber, not DCS: a correct first closure after a long loop has a residual of many loop sigmas
+  // (the drift), which DCS scales to nothing (tests/unit/slam3d/test_edge_information.cpp);
+  // the loops are verified geometrically (fitness, overlap, correction) before they get here.
+  std::string kernel = "huber";
+  double kernel_width = 2.0;
 
   template <class V>
   void visit(V& v) {
@@ -126,7 +137,12 @@ struct Loop3DParams {
     v.field("max_fitness_m", max_fitness_m, "accept below this RMS inlier distance", config::positive());
     v.field("min_overlap", min_overlap, "accept above this overlap", config::between(0, 1));
     v.field("max_correction_m", max_correction_m, "reject loops that move the query more", config::positive());
-    v.field("information_scale", information_scale, "scale of loop edge information", config::positive());
+    v.field("information_scale", information_scale, "scale of the loop match Hessian on loop edges",
+            config::positive());
+    v.field("sigma_translation_m", sigma_translation_m, "std of a loop edge's translation on top of the match's",
+            config::positive());
+    v.field("sigma_rotation_rad", sigma_rotation_rad, "std of a loop edge's rotation on top of the match's",
+            config::positive());
     v.field("kernel", kernel, "robust kernel of loop factors", config::Choices{{"none", "huber", "cauchy", "dcs"}});
     v.field("kernel_width", kernel_width, "robust kernel width", config::positive());
   }
