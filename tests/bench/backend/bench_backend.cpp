@@ -181,7 +181,8 @@ std::string replayTable(const std::vector<ReplayRow>& rows, int batch_every, dou
         << " | " << fmt("%.3f", c.bucket_mean_ms(0, 0.2)) << " | " << fmt("%.3f", c.bucket_mean_ms(0.8, 1.0)) << " | ";
       if (c.columns.empty()) o << "— | ";
       else o << fmt("%.0f", c.bucket_columns(0, 0.2)) << " / " << fmt("%.0f", c.bucket_columns(0.8, 1.0)) << " | ";
-      o << fmt("%.0f", c.bucket_span(0, 0.2)) << " / " << fmt("%.0f", c.bucket_span(0.8, 1.0)) << " | ";
+      if (c.columns.empty()) o << "— | ";
+      else o << fmt("%.0f", c.bucket_span(0, 0.2)) << " / " << fmt("%.0f", c.bucket_span(0.8, 1.0)) << " | ";
       if (c.finished)
         o << fmt("%.4f", c.chi2) << " | " << fmt("%+.4f", 100.0 * (c.chi2 / r.batch_chi2 - 1.0)) << " % |\n";
       else
