@@ -5,6 +5,8 @@
 // of the log still writes everything read before the cut (exit code 1).
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -61,8 +63,9 @@ TEST_F(Lio3DSim, MapsAShortRunWithinTheGroundTruthBound) {
   p.alignment = eval::Alignment::Se3;
   const eval::AteResult ate = eval::computeAte(est, gt, p);
   ASSERT_TRUE(ate.ok());
-  EXPECT_LT(ate.translation_m.rmse, 0.15);  // measured 0.03 m over ~30 m with a turn
-  EXPECT_LT(ate.rotation_deg.rmse, 1.0);
+  std::printf("SE(3) ATE %.4f m, %.3f deg\n", ate.translation_m.rmse, ate.rotation_deg.rmse);
+  EXPECT_LT(ate.translation_m.rmse, 0.08);  // measured 0.042 m, 0.20 deg over ~30 m with a turn
+  EXPECT_LT(ate.rotation_deg.rmse, 0.5);
   // Without alignment too: the map frame is gravity-aligned and the GNSS factors tie it to ENU.
   p.alignment = eval::Alignment::None;
   EXPECT_LT(eval::computeAte(est, gt, p).translation_m.rmse, 0.3);
