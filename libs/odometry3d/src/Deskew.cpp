@@ -87,27 +87,58 @@ Eigen::Isometry3d SweepMotion::at(double t) const {
   return interpolate(T_[i], T_[i + 1], s);
 }
 
-Cloud3 deskew(const Cloud3& cloud, const SweepMotion& motion) {
+Cloud3 deskew(const Cloud3& cloud, const SweepMotion& motion) { return deskew(cloud, motion, 0.0); }
+
+Cloud3 deskew(const Cloud3& cloud, const SweepMotion& motion, double t_ref) {
   if (cloud.time_s.size() != cloud.size())
     throw std::invalid_argument("deskew: the cloud needs one time per point (" + std::to_string(cloud.time_s.size()) +
                                 " times for " + std::to_string(cloud.size()) + " points)");
   Cloud3 out = cloud;
-  // Points of one firing share a time: reuse the pose while t repeats.
-  float last_t = std::numeric_limits<float>::quiet_NaN();
-  Eigen::Matrix3f R = Eigen::Matrix3f::Identity();
-  Eigen::Vector3f tr = Eigen::Vector3f::Zero();
-  for (Eigen::Index i = 0; i < cloud.xyz.cols(); ++i) {
-    const float t = cloud.time_s[static_cast<std::size_t>(i)];
-    if (t != last_t) {
-      const Eigen::Isometry3d T = motion.at(t);
-      R = T.rotation().cast<float>();
-      tr = T.translation().cast<float>();
-      last_t = t;
-    }
-    out.xyz.col(i) = R * cloud.xyz.col(i) + tr;
+  if (cloud.empty()) {
+    out.stamp_s = cloud.stamp_s + t_ref;
+    return out;
   }
-  for (auto& t : out.time_s) t = 0.0f;  // every point now refers to the stamp
+  const Eigen::Isometry3d T_inv_ref = t_ref == 0.0 ? Eigen::Isometry3d::Identity() : motion.at(t_ref).inverse();
+  // Exact poses on a 0.5 ms grid over the sweep, first-order interpolation in
+  // between (a VLP-16 gives every channel its own time: ~30k poses otherwise).
+  // Error: (w dt / 2)^2 / 2 ~ 1e-7 rad at 1.5 rad/s, far below the range noise.
+  const auto [lo_it, hi_it] = std::minmax_element(cloud.time_s.begin(), cloud.time_s.end());
+  const double lo = *lo_it, hi = *hi_it, step = 5e-4;
+  const int n = std::max(1, int(std::ceil((hi - lo) / step)));
+  std::vector<Eigen::Matrix3f> Rg(std::size_t(n) + 1);
+  std::vector<Eigen::Vector3f> tg(std::size_t(n) + 1), phig(std::size_t(n) + 1, Eigen::Vector3f::Zero());
+  Eigen::Matrix3d R_prev = Eigen::Matrix3d::Identity();
+  for (int k = 0; k <= n; ++k) {
+    const Eigen::Isometry3d T = T_inv_ref * motion.at(lo + k * step);
+    const Eigen::Matrix3d R = T.rotation();
+    Rg[std::size_t(k)] = R.cast<float>();
+    tg[std::size_t(k)] = T.translation().cast<float>();
+    if (k > 0) {
+      const Eigen::AngleAxisd aa(R_prev.transpose() * R);
+      phig[std::size_t(k) - 1] = (aa.angle() * aa.axis()).cast<float>();
+    }
+    R_prev = R;
+  }
+  for (Eigen::Index i = 0; i < cloud.xyz.cols(); ++i) {
+    const double u = (double(cloud.time_s[static_cast<std::size_t>(i)]) - lo) / step;
+    const int k = std::clamp(int(u), 0, n - 1);
+    const float s = float(u - k);
+    const std::size_t kk = std::size_t(k);
+    const Eigen::Vector3f p = cloud.xyz.col(i);
+    // R_k Exp(s phi) p ~ R_k (p + s phi x p); t_k + s (t_k+1 - t_k).
+    const Eigen::Vector3f q = p + s * phig[kk].cross(p);
+    const Eigen::Vector3f tr = tg[kk] + s * (tg[kk + 1] - tg[kk]);
+    out.xyz.col(i) = Rg[kk] * q + tr;
+  }
+  for (auto& t : out.time_s) t = 0.0f;  // every point now refers to the reference time
+  out.stamp_s = cloud.stamp_s + t_ref;
   return out;
+}
+
+double sweepMidTime(const Cloud3& c) {
+  if (c.time_s.empty()) return 0.0;
+  const auto [lo, hi] = std::minmax_element(c.time_s.begin(), c.time_s.end());
+  return 0.5 * (double(*lo) + double(*hi));
 }
 
 Cloud3 assignTimesByAzimuth(const Cloud3& cloud, double period_s, bool clockwise) {

@@ -46,6 +46,7 @@ void Target3D::insert(const Eigen::Matrix3Xf& points) {
   }
   // After the whole batch, so that the new points see each other.
   for (const VoxelKey& k : touched) updateCell(voxels_[k]);
+  if (params_.normal_neighbours == 0) return;  // voxel planes: done in updateCell
   for (const VoxelKey& k : touched) {
     Voxel& v = voxels_[k];
     for (std::size_t j = v.normals_done; j < v.points.size(); ++j) computeNormal(v.points[j], v.normals[j], v.has_normal[j]);
@@ -55,13 +56,23 @@ void Target3D::insert(const Eigen::Matrix3Xf& points) {
 
 void Target3D::updateCell(Voxel& v) const {
   v.cell.valid = false;
-  if (v.n < params_.ndt_min_points_per_cell) return;
+  v.has_plane = false;
+  const bool planes = params_.normal_neighbours == 0;
+  const double needed = planes ? std::min<double>(params_.ndt_min_points_per_cell, params_.normal_min_neighbours)
+                               : params_.ndt_min_points_per_cell;
+  if (v.n < std::max(3.0, needed)) return;
   const Eigen::Vector3d mean = v.sum / v.n;
   const Eigen::Matrix3d cov = (v.sum_outer - v.n * mean * mean.transpose()) / (v.n - 1);
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+  Eigen::Vector3d lambda = es.eigenvalues();
+  if (planes && v.n >= params_.normal_min_neighbours && lambda(1) > 0 &&
+      lambda(0) <= params_.normal_max_planarity * lambda(1)) {
+    v.plane_normal = es.eigenvectors().col(0).cast<float>();
+    v.has_plane = true;
+  }
+  if (v.n < params_.ndt_min_points_per_cell) return;
   // Magnusson's regularisation: no eigenvalue below 1% of the largest (thesis
   // §6.2), and none below (1 cm)^2 so a perfect plane stays invertible.
-  Eigen::Vector3d lambda = es.eigenvalues();
   const double floor_ = std::max(0.01 * lambda(2), 1e-4);
   for (int i = 0; i < 3; ++i) lambda(i) = std::max(lambda(i), floor_);
   v.cell.mean = mean;
@@ -137,6 +148,7 @@ std::optional<Target3D::Neighbour> Target3D::nearest(const Eigen::Vector3f& p, f
         }
       }
   if (!bv) return std::nullopt;
+  if (params_.normal_neighbours == 0) return Neighbour{bv->points[bi], bv->plane_normal, bv->has_plane, best};
   return Neighbour{bv->points[bi], bv->normals[bi], bv->has_normal[bi] != 0, best};
 }
 

@@ -14,7 +14,7 @@ add_executable(bench_odometry3d bench_odometry3d.cpp Sequence3D.cpp PclOdometry.
                ${CMAKE_SOURCE_DIR}/tests/unit/odometry3d/VelodyneLog.cpp)
 target_compile_options(bench_odometry3d PRIVATE -Wall -Wextra)
 target_include_directories(bench_odometry3d PRIVATE ${PCL_INCLUDE_DIRS} ${CMAKE_SOURCE_DIR}/tests/unit/odometry3d)
-target_link_libraries(bench_odometry3d PRIVATE slamnav::odometry3d slamnav::common ${PCL_LIBRARIES}
+target_link_libraries(bench_odometry3d PRIVATE slamnav::odometry3d slamnav::io slamnav::common ${PCL_LIBRARIES}
                       mrpt::obs mrpt::io mrpt::serialization)
 target_compile_definitions(bench_odometry3d PRIVATE
   SLAMNAV_MRPT_DATASETS="${SLAMNAV_MRPT_DATASETS}" SLAMNAV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -8,6 +8,7 @@
 //                              [--docs PATH | --no-docs]
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <functional>
@@ -24,6 +25,11 @@
 #include "slamnav/odometry3d/Deskew.h"
 #include "slamnav/odometry3d/LidarOdometry3D.h"
 #include "slamnav/odometry3d/Preprocess3D.h"
+#include "slamnav/io/CloudPoints.h"
+
+#include <mrpt/obs/CObservationVelodyneScan.h>
+#include <mrpt/obs/CRawlog.h>
+#include <set>
 
 using namespace slamnav;
 using namespace slamnav::odometry3d;
@@ -105,17 +111,30 @@ struct MotionModel {
   }
 };
 
-Step scanToMap(const std::string& method, const Preprocess3DParams& pre, bool deskew_sweeps = true) {
+enum class Deskew { None, ToStart, ToMiddle };
+
+Step scanToMap(const std::string& method, const Preprocess3DParams& pre, Deskew mode = Deskew::ToMiddle,
+               bool voxel_planes = true) {
   LidarOdometry3DParams p;
   p.matcher.method = method;
+  if (voxel_planes) {  // [local_map3d] normal_neighbours = 0, normal_max_planarity = 0.05
+    p.local_map.target.normal_neighbours = 0;
+    p.local_map.target.normal_max_planarity = 0.05;
+  }
   auto odo = std::make_shared<LidarOdometry3D>(p);
   auto mm = std::make_shared<MotionModel>();
   return [=](const Cloud3& raw) {
-    // 1. Deskew with the last motion, 2. preprocess, 3. register to the map.
-    const Cloud3 c = preprocess(raw.hasTime() && deskew_sweeps ? deskew(raw, mm->sweepMotion()) : raw, pre);
+    // 1. Deskew with the last motion (to the sweep's middle: README "Deskew
+    // convention"), 2. preprocess, 3. register to the map at that time.
+    const bool ds = raw.hasTime() && mode != Deskew::None;
+    const SweepMotion motion = mm->sweepMotion();
+    const double t_ref = ds && mode == Deskew::ToMiddle ? sweepMidTime(raw) : 0.0;
+    const Cloud3 c = preprocess(ds ? deskew(raw, motion, t_ref) : raw, pre);
     const Registration3DResult r = odo->update(c, odo->predictConstantVelocity(c.stamp_s), Matrix6d::Zero());
     mm->advance(r.T_target_source, c.stamp_s);
-    return Outcome{r.T_target_source, r.converged, odo->localMapSize(), r.termination};
+    // The pose at the sweep's stamp (what the ground truth gives): T(stamp) = T(t_ref) T_ref_base(t_ref)^-1.
+    const Eigen::Isometry3d T_stamp = t_ref != 0.0 ? r.T_target_source * motion.at(t_ref).inverse() : r.T_target_source;
+    return Outcome{T_stamp, r.converged, odo->localMapSize(), r.termination + (r.degenerate ? " degenerate " + std::to_string(r.degenerate_dims) : "")};
   };
 }
 
@@ -230,7 +249,7 @@ std::string table(const Sequence3D& s, std::vector<Run>& runs) {
     return nullptr;
   };
   o << "\n";
-  for (const char* ours : {"ours scan-to-map hybrid", "ours scan-to-map icp", "ours f2f icp", "ours f2f ndt"})
+  for (const char* ours : {"ours scan-to-map icp", "ours scan-to-map ndt", "ours f2f icp", "ours f2f ndt"})
     for (const char* peer : {"PCL NDT f2f", "PCL GICP f2f"}) {
       const Run *a = find(ours), *b = find(peer);
       if (!a || !b) continue;
@@ -241,6 +260,99 @@ std::string table(const Sequence3D& s, std::vector<Run>& runs) {
   o << "\n";
   return o.str();
 }
+// ---- the real VLP-16 sweep (MRPT's test_velodyne_VLP16.rawlog: one sweep) ------
+/// Points of one firing-sequence parity (a new firing starts where the ring number drops).
+Cloud3 firingHalf(const Cloud3& c, int parity) {
+  std::vector<int> keep;
+  int firing = 0;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (i > 0 && c.ring[i] <= c.ring[i - 1]) ++firing;
+    if (firing % 2 == parity) keep.push_back(int(i));
+  }
+  return selectPoints(c, keep);
+}
+
+std::string realSweepTable(const std::string& path) {
+  std::ostringstream o;
+  // 1. Decoding: ours (io::timedCloudInSensorFrame) vs MRPT 2.5.8 generatePointCloud, same packets.
+  mrpt::obs::CRawlog log;
+  if (!log.loadFromRawLogFile(path)) throw std::runtime_error(path + ": cannot read");
+  std::shared_ptr<mrpt::obs::CObservationVelodyneScan> obs;
+  for (std::size_t i = 0; i < log.size() && !obs; ++i)
+    obs = std::dynamic_pointer_cast<mrpt::obs::CObservationVelodyneScan>(log.getAsObservation(i));
+  if (!obs) throw std::runtime_error(path + ": no CObservationVelodyneScan");
+  io::Measurement m;
+  m.obs = obs;
+  m.kind = io::SensorKind::Cloud3D;
+  m.stamp_s = mrpt::Clock::toDouble(obs->timestamp);
+  constexpr int kReps = 50;
+  double t0 = threadCpuSeconds();
+  io::TimedCloud ours;
+  for (int k = 0; k < kReps; ++k) ours = io::timedCloudInSensorFrame(m);
+  const double ours_ms = 1000 * (threadCpuSeconds() - t0) / kReps;
+  std::size_t mrpt_points = 0;
+  t0 = threadCpuSeconds();
+  for (int k = 0; k < kReps; ++k) {
+    mrpt::obs::CObservationVelodyneScan v = *obs;
+    mrpt::obs::CObservationVelodyneScan::TGeneratePointCloudParameters gp;
+    gp.generatePerPointTimestamp = true;
+    v.generatePointCloud(gp);
+    mrpt_points = v.point_cloud.size();
+  }
+  const double mrpt_ms = 1000 * (threadCpuSeconds() - t0) / kReps;
+  std::set<float> times(ours.time_s.begin(), ours.time_s.end());
+  o << "**real VLP-16 sweep** (" << path << ", " << obs->scan_packets.size() << " packets; the log holds one sweep)\n\n"
+    << "| decoder | points | distinct point times | ms / sweep |\n|---|---|---|---|\n"
+    << "| ours (libs/io Vlp16Decoder) | " << ours.xyz.cols() << " | " << times.size() << " | " << fmt(ours_ms, 2) << " |\n"
+    << "| MRPT 2.5.8 generatePointCloud | " << mrpt_points << " | " << obs->scan_packets.size() << " (per packet) | "
+    << fmt(mrpt_ms, 2) << " |\n\n";
+  // 2. Registration on real geometry: the second-firing half moved by a known transform onto the first.
+  Cloud3 sweep;
+  sweep.xyz = ours.xyz;
+  sweep.ring = ours.ring;
+  sweep.time_s = ours.time_s;
+  Preprocess3DParams pre;
+  pre.min_range_m = 0.5;
+  pre.voxel = "fixed";
+  pre.voxel_m = 0.2;
+  Eigen::Isometry3d T_true = Eigen::Isometry3d::Identity();
+  T_true.linear() = (Eigen::AngleAxisd(2.0 * M_PI / 180, Eigen::Vector3d::UnitZ()) *
+                     Eigen::AngleAxisd(0.5 * M_PI / 180, Eigen::Vector3d::UnitX())).toRotationMatrix();
+  T_true.translation() = Eigen::Vector3d(0.15, -0.1, 0.03);
+  const Cloud3 a = preprocess(firingHalf(sweep, 0), pre);
+  const Cloud3 b = preprocess(transformCloud(firingHalf(sweep, 1), T_true.inverse()), pre);
+  o << "Registration of the second-firing half (moved by 0.18 m, 2.1 deg) onto the first-firing half, both "
+       "0.2 m voxels (" << a.size() << " / " << b.size() << " points):\n\n"
+    << "| method | error cm | error deg | ms |\n|---|---|---|---|\n";
+  auto row = [&](const std::string& name, const std::function<Eigen::Isometry3d()>& f) {
+    const double c0 = threadCpuSeconds();
+    const Eigen::Isometry3d T = f();
+    const double ms = 1000 * (threadCpuSeconds() - c0);
+    const Eigen::Isometry3d E = T_true.inverse() * T;
+    o << "| " << name << " | " << fmt(100 * E.translation().norm(), 2) << " | "
+      << fmt(Eigen::AngleAxisd(E.rotation()).angle() * 180 / M_PI, 3) << " | " << fmt(ms, 1) << " |\n";
+  };
+  for (const char* method : {"icp", "ndt"}) {
+    row(std::string("ours ") + method, [&] {
+      Matcher3DParams p;
+      p.method = method;
+      p.ndt_max_iterations = 50;
+      Target3DParams tp;
+      tp.voxel_m = 0.5;
+      const Target3D target(a.xyz, tp);
+      return makeRegistration3D(p)->align(b, target, Eigen::Isometry3d::Identity()).T_target_source;
+    });
+  }
+  for (const char* method : {"ndt", "icp", "gicp"}) {
+    row(std::string("PCL ") + (std::string(method) == "gicp" ? "GICP" : std::string(method) == "ndt" ? "NDT" : "ICP"), [&] {
+      bench::PclOdometry pcl(method);
+      pcl.update(a.xyz);
+      return pcl.update(b.xyz);
+    });
+  }
+  o << "\n";
+  return o.str();
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -248,6 +360,8 @@ int main(int argc, char** argv) {
   std::size_t max_sweeps = 100000;
   std::string docs = std::string(SLAMNAV_SOURCE_DIR) + "/docs/benchmarks.md";
   std::vector<std::string> rawlogs;
+  std::string only;
+  bool no_raycast = false;
   std::ostringstream cmd;
   cmd << "build/bin/bench_odometry3d";
   for (int i = 1; i < argc; ++i) {
@@ -258,11 +372,13 @@ int main(int argc, char** argv) {
     else if (a == "--rawlog" && i + 1 < argc) { rawlogs.push_back(argv[++i]); cmd << " " << argv[i]; }
     else if (a == "--docs" && i + 1 < argc) docs = argv[++i];
     else if (a == "--no-docs") docs.clear();
+    else if (a == "--only" && i + 1 < argc) { only = argv[++i]; docs.clear(); }  // profiling: one method, no docs
+    else if (a == "--no-raycast") no_raycast = true;
     else { std::cerr << "unknown argument " << a << "\n"; return 2; }
   }
   try {
     std::vector<Sequence3D> seqs;
-    seqs.push_back(bench::rayCastYard(laps, 6.0));
+    if (!no_raycast) seqs.push_back(bench::rayCastYard(laps, 6.0));
     for (const std::string& spec : rawlogs) {
       const auto eq = spec.find('=');
       const std::string name = spec.substr(0, eq), rest = spec.substr(eq + 1);
@@ -275,7 +391,12 @@ int main(int argc, char** argv) {
     md << "### 3D lidar odometry vs PCL (odometry3d)\n\n"
        << "`" << cmd.str() << "` — per-sweep **CPU** time of one thread (the machine is shared), including\n"
        << "preprocessing (range + density-adaptive voxel, seed rule), deskew and the local-map update for ours;\n"
-       << "every method gets the same preprocessed sweeps and a constant-velocity guess. PCL 1.13 (Debian):\n"
+       << "every method gets the same preprocessed sweeps and a constant-velocity guess. Sweeps come through\n"
+       << "libs/io (our VLP-16 decoder: both firings, per-channel time). Ours deskews with the last constant twist\n"
+       << "and registers at the sweep's middle (\"deskew to start\": the old reference; README \"Deskew convention\").\n"
+       << "Ours scan-to-map uses voxel-plane normals ([local_map3d] normal_neighbours = 0, normal_max_planarity = 0.05);\n"
+       << "\"k-NN normals\": the shipped INI values (10 neighbours, 0.15), as ini/lio-3d.ini runs it today.\n"
+       << "PCL 1.13 (Debian):\n"
        << "`NormalDistributionsTransform` (resolution 1 m), `IterativeClosestPoint` and `GeneralizedIterativeClosestPoint`\n"
        << "(max correspondence 1 m), frame-to-frame. RTE: translation error over 10 m segments (KITTI style).\n\n";
     for (auto& s : seqs) {
@@ -284,19 +405,28 @@ int main(int argc, char** argv) {
       if (s.hasTruth() && s.T_world_base.size() > s.sweeps.size()) s.T_world_base.resize(s.sweeps.size());
       std::cerr << s.name << ": " << s.sweeps.size() << " sweeps\n";
       std::vector<Run> runs;
-      runs.push_back(runOne("ours scan-to-map hybrid", s, scanToMap("hybrid", pre)));
-      runs.push_back(runOne("ours scan-to-map icp", s, scanToMap("icp", pre)));
-      runs.push_back(runOne("ours scan-to-map ndt", s, scanToMap("ndt", pre)));
-      runs.push_back(runOne("ours scan-to-map icp, no deskew", s, scanToMap("icp", pre, false)));
-      runs.push_back(runOne("ours f2f icp", s, frameToFrame("icp", pre)));
-      runs.push_back(runOne("ours f2f ndt", s, frameToFrame("ndt", pre)));
-      runs.push_back(runOne("PCL NDT f2f", s, pclFrameToFrame("ndt", pre)));
-      runs.push_back(runOne("PCL ICP f2f", s, pclFrameToFrame("icp", pre)));
-      runs.push_back(runOne("PCL GICP f2f", s, pclFrameToFrame("gicp", pre)));
+      auto add = [&](const std::string& name, Step step) {
+        if (only.empty() || name == only) runs.push_back(runOne(name, s, std::move(step)));
+      };
+      add("ours scan-to-map icp", scanToMap("icp", pre));
+      add("ours scan-to-map ndt", scanToMap("ndt", pre));
+      add("ours scan-to-map icp, k-NN normals", scanToMap("icp", pre, Deskew::ToMiddle, false));
+      add("ours scan-to-map icp, deskew to start", scanToMap("icp", pre, Deskew::ToStart));
+      add("ours scan-to-map icp, no deskew", scanToMap("icp", pre, Deskew::None));
+      add("ours f2f icp", frameToFrame("icp", pre));
+      add("ours f2f ndt", frameToFrame("ndt", pre));
+      add("PCL NDT f2f", pclFrameToFrame("ndt", pre));
+      add("PCL ICP f2f", pclFrameToFrame("icp", pre));
+      add("PCL GICP f2f", pclFrameToFrame("gicp", pre));
       for (auto& r : runs) score(r, s, &runs.front());
       const std::string t = table(s, runs);
       std::cout << t << std::flush;
       md << t;
+    }
+    if (only.empty()) {
+      const std::string real = realSweepTable(std::string(SLAMNAV_MRPT_DATASETS) + "/test_velodyne_VLP16.rawlog");
+      std::cout << real << std::flush;
+      md << real;
     }
     md << "Peak RSS of the whole benchmark process: " << fmt(common::peakRssMiB(), 0) << " MiB.\n";
     if (!docs.empty()) common::replaceMarkedSection(docs, "odometry3d", md.str());

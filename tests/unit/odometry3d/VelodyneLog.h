@@ -1,6 +1,6 @@
-// Test/bench helper: the sweeps of an MRPT rawlog's CObservationVelodyneScan
-// observations as Cloud3 (sensor frame, per-point time from MRPT's firing-time
-// model, ring = laser id), with the sensor pose on the vehicle.
+// Test/bench helper: the sweeps of an MRPT rawlog's 3D cloud observations as
+// Cloud3 through libs/io (MeasurementStream + timedCloudInSensorFrame: our
+// VLP-16 decoder, exact per-firing time, ring = laser id), with the sensor pose.
 #pragma once
 
 #include <string>
@@ -15,7 +15,7 @@ struct VelodyneSweep {
   Eigen::Isometry3d T_base_sensor = Eigen::Isometry3d::Identity();
 };
 
-/// Reads up to max_sweeps sweeps; throws std::runtime_error naming the file when it cannot be read.
+/// Reads up to max_sweeps sweeps; throws common::InputError naming the file when it cannot be read.
 std::vector<VelodyneSweep> readVelodyneSweeps(const std::string& path, std::size_t max_sweeps = 1000000);
 
 }  // namespace slamnav::odometry3d::test

@@ -43,6 +43,18 @@ Eigen::Matrix<double, 6, 1> logSe3(const Eigen::Isometry3d& T);
 /// std::invalid_argument otherwise, or when time_s and xyz differ in size.
 Cloud3 deskew(const Cloud3& cloud_in_base, const SweepMotion& motion);
 
+/// Every point expressed in the base frame at `cloud.stamp_s + reference_time_s`:
+/// p' = T_ref_base(t_ref)^-1 T_ref_base(t_i) p_i; the result's stamp_s is that
+/// time and its time_s are 0. Referring a sweep to its middle (sweepMidTime) makes
+/// the registered pose insensitive to an error of the twist (it only bends the
+/// sweep symmetrically); referring it to its start moves the registered pose by
+/// twist error x half the sweep, which a twist estimated from those poses feeds
+/// back (an undamped two-sweep oscillation). See README "Deskew convention".
+Cloud3 deskew(const Cloud3& cloud_in_base, const SweepMotion& motion, double reference_time_s);
+
+/// (min + max) / 2 of the per-point times (0 without times): the sweep's middle, relative to its stamp.
+double sweepMidTime(const Cloud3& cloud);
+
 /// Per-point times for a spinning lidar that gives none: time from the azimuth
 /// of each point in the sensor frame, a sweep of `sweep_period_s` that ends at
 /// the stamp (t in [-period, 0]) starting at the first point's azimuth,

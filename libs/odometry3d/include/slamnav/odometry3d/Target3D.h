@@ -1,7 +1,8 @@
 // What a 3D source is registered against: a voxel hash of points (KISS-ICP
 // style, at most max_points_per_voxel per voxel) with, per point, a plane
-// normal from its neighbours (point-to-plane ICP) and, per voxel, the Gaussian
-// of every point offered to it (NDT cells). Frame-to-frame: build one from the
+// normal from its neighbours (point-to-plane ICP) — or, with normal_neighbours
+// = 0, the plane of its voxel's Gaussian — and, per voxel, the Gaussian of every
+// point offered to it (NDT cells). Inserting updates only the touched voxels. Frame-to-frame: build one from the
 // previous sweep; scan-to-map: LocalMap3D keeps one up to date.
 #pragma once
 
@@ -19,7 +20,10 @@ struct Target3DParams {
   double voxel_m = 1.0;            ///< voxel edge = NDT cell edge
   int max_points_per_voxel = 20;   ///< later points of a full voxel only update its Gaussian
   double min_point_distance_m = 0.1;  ///< a point this close to a kept one of its voxel is not kept
-  int normal_neighbours = 10;      ///< k of the k-nearest neighbourhood of a normal
+  /// k of the k-nearest neighbourhood of a point's normal; 0: every point of a voxel takes the
+  /// plane of the voxel's Gaussian (all points ever offered, so one sweep's ring pattern cannot
+  /// fake a line; no neighbour search at insert). See docs/benchmarks.md, section odometry3d.
+  int normal_neighbours = 10;
   int normal_min_neighbours = 5;   ///< fewer within a voxel edge: no normal
   double normal_max_planarity = 0.15;  ///< smallest / middle eigenvalue above this: not a plane, no normal
   int ndt_min_points_per_cell = 5;     ///< fewer: the cell has no Gaussian
@@ -29,13 +33,16 @@ struct Target3DParams {
     v.field("voxel_m", voxel_m, "voxel edge (also the NDT cell)", config::positive());
     v.field("max_points_per_voxel", max_points_per_voxel, "points kept per voxel", config::between(1, 10000));
     v.field("min_point_distance_m", min_point_distance_m, "spacing of kept points", config::nonNegative());
-    v.field("normal_neighbours", normal_neighbours, "neighbours of a normal", config::between(3, 100));
+    v.field("normal_neighbours", normal_neighbours, "neighbours of a normal (0 = the voxel's plane)",
+            config::between(0, 100));
     v.field("normal_min_neighbours", normal_min_neighbours, "fewer = no normal", config::between(3, 100));
     v.field("normal_max_planarity", normal_max_planarity, "plane test (eigenvalue ratio)", config::between(0, 1));
     v.field("ndt_min_points_per_cell", ndt_min_points_per_cell, "points of an NDT Gaussian", config::between(3, 100000));
   }
   void validate() const {
-    if (normal_min_neighbours > normal_neighbours)
+    if (normal_neighbours > 0 && normal_neighbours < 3)
+      throw config::InvalidParam("normal_neighbours", "must be 0 (voxel planes) or >= 3");
+    if (normal_neighbours > 0 && normal_min_neighbours > normal_neighbours)
       throw config::InvalidParam("normal_min_neighbours", "must be <= normal_neighbours");
   }
 };
@@ -96,6 +103,8 @@ class Target3D {
     std::vector<Eigen::Vector3f> normals;
     std::vector<std::uint8_t> has_normal;
     std::uint32_t normals_done = 0;  ///< points[0 .. normals_done) have their normal computed
+    Eigen::Vector3f plane_normal = Eigen::Vector3f::Zero();  ///< normal_neighbours = 0: the voxel's plane
+    bool has_plane = false;
     double n = 0;                   ///< Gaussian statistics of every point offered
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     Eigen::Matrix3d sum_outer = Eigen::Matrix3d::Zero();
