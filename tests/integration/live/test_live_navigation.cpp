@@ -163,6 +163,19 @@ TEST(LiveNavigation, SilentLidarTriggersTheEmergencyStopAndACleanTypedStop) {
     EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
 }
 
+TEST(LiveNavigation, DurationEndsTheGoalTypedAndWritesEverything) {
+  const std::string out = dir("live_nav_duration");
+  const CliRun r = run("live --config " + kSrc + "/ini/live-sim-nav.ini --map " + kOffice +
+                       " --initial-pose 3,4,90 --goal 27,5 --goal 15,17 --out " + out + " --duration-s 3");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  const std::string nav = slurp(out + "/navigation.json");
+  EXPECT_EQ(text(nav, "reason"), "duration reached") << nav;
+  EXPECT_NE(nav.find("\"not attempted\""), std::string::npos) << nav;  // the second goal
+  EXPECT_LT(number(nav, "time_s"), 3.5) << nav;
+  for (const char* f : {"trajectory.tum", "localization.csv", "report.json", "effective.ini", "recording.rawlog"})
+    EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+}
+
 TEST(LiveLocalization, SenaReplayedTracksOnTheMapSlamnavMapMadeOfIt) {
   const std::string map = dir("loc_sena_map");
   const CliRun m = run("map --config " + kSrc + "/ini/slam-2d.ini --input \"" + kSena + "\" --out " + map);
