@@ -124,7 +124,7 @@ int main(int argc, char** argv) {
     else if (a == "--no-write") write = false;
     else {
       std::cerr << "usage: bench_lio3d [--data DIR] [--sequences parking,corridor,campus,aggressive] [--peers ndt,icp] "
-                   "[--no-write]\n";
+                   "[--configs 0,1,2,3] [--no-write]\n";
       return 2;
     }
   }
