@@ -215,10 +215,10 @@ int main(int argc, char** argv) {
     const double hz = 1000.0 / r.ms;
     table << "| " << r.seq << " | " << r.config << (r.note.empty() ? "" : " (" + r.note + ")") << " | "
           << fmt("%.0f", r.sweeps) << " | " << fmt("%.2f", r.kitti) << " (" << r.segments << ") | " << fmt("%.3f", r.ate)
-          << " | " << fmt("%.3f", r.ate_max) << " | " << (r.peer ? "–" : fmt("%.2f×", r.kitti / best_kitti)) << " | "
+          << " | " << fmt("%.3f", r.ate_max) << " | " << (r.peer ? "–" : fmt("%.3g×", r.kitti / best_kitti)) << " | "
           << (r.peer ? "–" : fmt("%.0f", r.loops)) << " | " << (r.peer ? "–" : fmt("%.0f", r.gps)) << " | "
           << fmt("%.1f", r.ms) << " | " << fmt("%.1f", r.p95) << " | " << fmt("%.1f", hz) << " | "
-          << (r.peer ? "–" : fmt("%.2f×", hz / best_hz)) << " | "
+          << (r.peer ? "–" : fmt("%.3g×", hz / best_hz)) << " | "
           << (r.peer ? "–" : fmt("%.0f", r.map_first) + " / " + fmt("%.0f", r.map_mid) + " / " + fmt("%.0f", r.map_last))
           << " | "
           << (r.peer ? "–" : fmt("%.0f", r.rss_first) + " / " + fmt("%.0f", r.rss_mid) + " / " + fmt("%.0f", r.rss_last))
