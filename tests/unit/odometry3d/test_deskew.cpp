@@ -106,3 +106,21 @@ TEST(Deskew, TimesByAzimuthSpanOneSweep) {
   EXPECT_NEAR(t.time_s[180], -0.05, 1e-4);
   for (int i = 1; i < 360; ++i) EXPECT_GT(t.time_s[i], t.time_s[i - 1]);
 }
+
+TEST(Deskew, ToAReferenceTimeIsTheStampResultMovedThere) {
+  const SweepMotion motion = SweepMotion::constantVelocity({8, 0.5, 0}, {0.02, 0, 1.2});
+  const Distorted d = capture(motion);
+  Cloud3 c = d.cloud;
+  c.stamp_s = 100.0;
+  const double tm = sweepMidTime(c);
+  EXPECT_NEAR(tm, -0.05, 1e-3);  // times in [-0.1, 0)
+  const Cloud3 at_stamp = deskew(c, motion);
+  const Cloud3 at_mid = deskew(c, motion, tm);
+  EXPECT_DOUBLE_EQ(at_mid.stamp_s, 100.0 + tm);
+  EXPECT_EQ(at_mid.time_s.size(), c.size());
+  EXPECT_EQ(*std::max_element(at_mid.time_s.begin(), at_mid.time_s.end()), 0.0f);
+  // p_mid = T_ref_base(tm)^-1 p_stamp, within the 0.5 ms pose grid's first-order interpolation.
+  const Cloud3 expected = transformCloud(at_stamp, motion.at(tm).inverse());
+  EXPECT_LT(rmsError(at_mid.xyz, expected.xyz), 1e-4);
+  EXPECT_LT(rmsError(at_stamp.xyz, d.truth), 1e-4);
+}

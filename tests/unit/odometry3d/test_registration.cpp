@@ -124,3 +124,23 @@ TEST(Registration3D, FactoryRejectsUnknownMethod) {
   p.method = "gicp";
   EXPECT_THROW(makeRegistration3D(p), std::invalid_argument);
 }
+
+TEST(Target3D, VoxelPlanesAreTheFloorAndValidateTheirKey) {
+  // normal_neighbours = 0: every point takes its voxel's plane (all points offered to it).
+  Target3DParams planes;
+  planes.normal_neighbours = 0;
+  planes.normal_max_planarity = 0.05;
+  const Target3D t(toMatrix(yard(0.15f)), planes);
+  int floor_pairs = 0;
+  for (float x = -8.f; x <= 8.f; x += 0.7f) {
+    const auto nb = t.nearest(Eigen::Vector3f(x, 0.3f, 0.03f), 0.5f);
+    ASSERT_TRUE(nb);
+    if (std::abs(nb->point.z()) > 0.01f || !nb->has_normal) continue;
+    ++floor_pairs;
+    EXPECT_GT(std::abs(nb->normal.z()), 0.999f) << x;
+  }
+  EXPECT_GT(floor_pairs, 15);
+  Target3DParams bad;
+  bad.normal_neighbours = 2;  // 0 or >= 3
+  EXPECT_THROW(bad.validate(), slamnav::config::InvalidParam);
+}
