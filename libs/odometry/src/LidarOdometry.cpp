@@ -105,7 +105,7 @@ OdometryResult LidarOdometry::registerFrame(const Points2& points_base, double s
   out.T_odom_base = pred.T_odom_base;
   // 2. Register against the local map within the adaptive pairing distance.
   out.pairing_distance_m = threshold_.pairingDistance();
-  if (const MatchTarget* map = local_map_.target()) {
+  if (local_map_.target() != nullptr) {
     out.match = registerScan(points_base, pred.T_odom_base, out.pairing_distance_m, out.recovered);
     out.registered = out.match.success();
     if (out.registered) out.T_odom_base = out.match.T_target_source;

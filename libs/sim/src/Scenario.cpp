@@ -38,7 +38,10 @@ common::Pose2 Scenario::T_world_start() const {
 std::vector<NavGoal> Scenario::goals() const {
   std::vector<NavGoal> out;
   for (size_t i = 0; i + 1 < scenario.goals.size(); i += 2) {
-    NavGoal g{scenario.goals[i], scenario.goals[i + 1], scenario.goal_tolerance_m};
+    NavGoal g;
+    g.x = scenario.goals[i];
+    g.y = scenario.goals[i + 1];
+    g.tolerance_m = scenario.goal_tolerance_m;
     if (!scenario.goal_yaws_deg.empty()) g.yaw_rad = scenario.goal_yaws_deg[i / 2] * M_PI / 180.0;
     g.yaw_tolerance_rad = scenario.goal_yaw_tolerance_deg * M_PI / 180.0;
     out.push_back(g);
