@@ -18,6 +18,8 @@
 #include "slamnav/common/Error.h"
 #include "slamnav/io/MeasurementStream.h"
 
+#include "LiveCli.h"
+
 namespace fs = std::filesystem;
 using namespace slamnav;
 
@@ -27,29 +29,12 @@ const std::string kSrc = SLAMNAV_SOURCE_DIR;
 const std::string kSena =
     std::string(SLAMNAV_MRPT_DATASETS) + "/2006-01ENE-21-SENA_Telecom Faculty_one_loop_only.rawlog";
 
-struct CliRun {
-  int exit_code;
-  std::string output;
-};
+using slamnav::test::CliRun;
+using slamnav::test::slurp;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+CliRun run(const std::string& args) { return slamnav::test::runSlamnav(args, "live_cli.log"); }
 
-CliRun run(const std::string& args) {
-  const std::string log = (fs::temp_directory_path() / "live_cli.log").string();
-  const int rc = std::system((kExe + " " + args + " > " + log + " 2>&1").c_str());
-  return {WEXITSTATUS(rc), slurp(log)};
-}
-
-std::string dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / name;
-  fs::remove_all(d);
-  return d.string();
-}
+std::string dir(const std::string& name) { return slamnav::test::freshDir(name); }
 
 /// The text of an INI with [section] key = value set (replaced, or added under the header).
 std::string setKey(std::string text, const std::string& section, const std::string& key, const std::string& value) {

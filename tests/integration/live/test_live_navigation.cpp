@@ -14,38 +14,22 @@
 #include <regex>
 #include <sstream>
 
+#include "LiveCli.h"
+
 namespace fs = std::filesystem;
 
 namespace {
-const std::string kExe = SLAMNAV_EXE;
 const std::string kSrc = SLAMNAV_SOURCE_DIR;
 const std::string kSena =
     std::string(SLAMNAV_MRPT_DATASETS) + "/2006-01ENE-21-SENA_Telecom Faculty_one_loop_only.rawlog";
 const std::string kOffice = kSrc + "/maps/worlds/office.yaml";
 
-struct CliRun {
-  int exit_code;
-  std::string output;
-};
+using slamnav::test::CliRun;
+using slamnav::test::slurp;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+CliRun run(const std::string& args) { return slamnav::test::runSlamnav(args, "live_nav_cli.log"); }
 
-CliRun run(const std::string& args) {
-  const std::string log = (fs::temp_directory_path() / "live_nav_cli.log").string();
-  const int rc = std::system((kExe + " " + args + " > " + log + " 2>&1").c_str());
-  return {WEXITSTATUS(rc), slurp(log)};
-}
-
-std::string dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / name;
-  fs::remove_all(d);
-  return d.string();
-}
+std::string dir(const std::string& name) { return slamnav::test::freshDir(name); }
 
 std::string writeFile(const std::string& name, const std::string& text) {
   const std::string p = (fs::temp_directory_path() / name).string();
