@@ -141,12 +141,7 @@ common::Json LiveLocalization::finish(const slam::RunInfo& info) {
   eval::writeTum(out_dir_ + "/trajectory.tum", t);
   common::writeFileAtomically(out_dir_ + "/localization.csv", csv_);
   using common::Json;
-  Json j = Json::object();
-  j["pipeline"] = "localization";
-  j["input"] = info.input;
-  j["format"] = info.format;
-  j["complete"] = info.complete;
-  j["stop_reason"] = info.stop_reason;
+  Json j = slam::reportHeader("localization", info);
   j["seconds"] = info.seconds;
   Json l = Json::object();
   l["map"] = options_.map_path;

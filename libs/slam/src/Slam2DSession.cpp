@@ -41,12 +41,7 @@ common::Json Slam2DSession::finish(const RunInfo& info) {
 
 common::Json Slam2DSession::report(const RunInfo& info) const {
   const auto& s = slam_.stats();
-  common::Json j = common::Json::object();
-  j["pipeline"] = "lidar2d";
-  j["input"] = info.input;
-  j["format"] = info.format;
-  j["complete"] = info.complete;
-  j["stop_reason"] = info.stop_reason;
+  common::Json j = reportHeader("lidar2d", info);
   j["scans"] = s.scans;
   j["keyframes"] = s.keyframes;
   j["registration_failures"] = s.registration_failures;

@@ -120,12 +120,7 @@ common::Json Lio3DSession::finish(const slam::RunInfo& info) {
 
 common::Json Lio3DSession::report(const slam::RunInfo& info) const {
   const Lio3DStats& s = lio_.stats();
-  common::Json j = common::Json::object();
-  j["pipeline"] = "lio3d";
-  j["input"] = info.input;
-  j["format"] = info.format;
-  j["complete"] = info.complete;
-  j["stop_reason"] = info.stop_reason;
+  common::Json j = slam::reportHeader("lio3d", info);
   j["cloud_label"] = cloud_label_;
   j["imu_label"] = imu_label_;
   j["gnss_label"] = gnss_label_;

@@ -41,6 +41,10 @@ class MapSession {
   virtual std::string summary() const = 0;
 };
 
+/// The fields every report.json opens with: pipeline, input, format, complete,
+/// stop_reason (a session adds its own after them).
+common::Json reportHeader(const std::string& pipeline, const RunInfo& info);
+
 /// The session for cfg.pipeline.type writing into out_dir (which must exist).
 /// Defined in libs/slam3d (MapFactory.cpp), which sees both pipelines.
 std::unique_ptr<MapSession> makeMapSession(const MapConfig& cfg, const std::string& out_dir);
