@@ -10,6 +10,7 @@
 #include "slamnav/common/AtomicFile.h"
 #include "slamnav/common/Error.h"
 #include "slamnav/config/Loader.h"
+#include "slamnav/navigation/ShippedConfig.h"
 #include "slamnav/navigation/SimLocalizer.h"
 #include "slamnav/navigation/SlamnavNavigator.h"
 #include "slamnav/sim/ScenarioRunner.h"
@@ -22,8 +23,11 @@ struct Loaded {
   config::EffectiveConfig effective;
 };
 
+// Without --config: the shipped ini/navigate.ini compiled into the binary (not the seed defaults).
 Loaded loadConfig(const std::optional<std::string>& path) {
-  config::Loader loader(path ? config::IniFile::load(*path) : config::IniFile());
+  config::Loader loader(path ? config::IniFile::load(*path)
+                             : config::IniFile::fromString(navigation::shippedNavigateIni(),
+                                                           navigation::kShippedNavigateIniName));
   Loaded l;
   l.cfg = navigation::loadNavigatorConfig(loader);
   l.effective = loader.effective();
@@ -86,6 +90,6 @@ int runNavigate(const Args& raw) {
 }  // namespace
 
 SLAMNAV_COMMAND("navigate", "run the slamnav navigator on simulated scenarios",
-                "navigate (--scenario FILE | --suite DIR) --out DIR [--config ini/navigate.ini]", runNavigate);
+                "navigate (--scenario FILE | --suite DIR) --out DIR [--config FILE] (default: the built-in ini/navigate.ini)", runNavigate);
 
 }  // namespace slamnav::app

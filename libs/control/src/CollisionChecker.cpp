@@ -28,12 +28,14 @@ std::uint8_t polygonCheckCost(const planning::Costmap& cm, const planning::Footp
 
 CollisionChecker::CollisionChecker(const planning::Costmap& costmap, const planning::Footprint& footprint,
                                    const common::Pose2& T_map_base_now,
-                                   const std::vector<Eigen::Vector2d>& scan_points_base, double scan_margin_m)
+                                   const std::vector<Eigen::Vector2d>& scan_points_base, double scan_margin_m,
+                                   bool exact_footprint)
     : costmap_(costmap),
       footprint_(footprint),
       T_base_map_now_(T_map_base_now.inverse()),
       margin_m_(scan_margin_m),
       reach_m_(footprint.circumscribedRadius() + scan_margin_m),
+      exact_(exact_footprint),
       polygon_check_cost_(polygonCheckCost(costmap, footprint)) {
   if (scan_points_base.empty()) return;
   Eigen::Vector2d lo = scan_points_base.front(), hi = lo;
@@ -48,8 +50,27 @@ CollisionChecker::CollisionChecker(const planning::Costmap& costmap, const plann
   }
 }
 
+// Every cell whose centre is under the footprint (grown by half a cell), and the
+// cells the polygon's edges cross: none may be lethal (off the map is contact).
+bool CollisionChecker::lethalUnderFootprint(const common::Pose2& T) const {
+  const auto& g = costmap_.geometry;
+  const double r = footprint_.circumscribedRadius(), half = 0.5 * g.resolution_m;
+  const Eigen::Vector2i lo = g.worldToCell(T.translation() - Eigen::Vector2d::Constant(r + half));
+  const Eigen::Vector2i hi = g.worldToCell(T.translation() + Eigen::Vector2d::Constant(r + half));
+  const common::Pose2 T_inv = T.inverse();
+  for (int cy = lo.y(); cy <= hi.y(); ++cy)
+    for (int cx = lo.x(); cx <= hi.x(); ++cx) {
+      const Eigen::Vector2i c(cx, cy);
+      const Eigen::Vector2d p_base = T_inv * g.cellCenter(c);
+      if (!footprint_.contains(p_base, half)) continue;
+      if (!g.inBounds(c) || costmap_.cells[g.index(c)] == cost::kLethal) return true;
+    }
+  return false;
+}
+
 bool CollisionChecker::costmapCollides(const common::Pose2& T) const {
   const std::uint8_t c = costmap_.costAt(T.translation());
+  if (exact_) return c == cost::kLethal || lethalUnderFootprint(T);
   if (c == cost::kLethal || c == cost::kInscribed) return true;
   if (footprint_.isCircle()) return false;
   // Cheap centres are safe unless the polygon could reach past the map border (off-map = contact).

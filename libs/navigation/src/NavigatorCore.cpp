@@ -89,7 +89,7 @@ void NavigatorCore::setGoals(std::vector<Goal> goals) {
   reason_ = FailureReason::None;
   detail_.clear();
   request_start_s_ = -1;
-  no_legal_cycles_ = recoveries_in_row_ = 0;
+  no_legal_cycles_ = recoveries_in_row_ = stalled_in_row_ = 0;
   oscillation_.reset();
   progress_.reset();
 }
@@ -285,6 +285,7 @@ NavOutput NavigatorCore::startRecovery(const NavInput& in, const std::string& wh
   if (recoveries_in_row_ >= cfg_.navigator.max_recoveries)
     return fail(FailureReason::Stuck, why + " after " + std::to_string(recoveries_in_row_) + " recoveries");
   ++recoveries_in_row_, ++stats_.recoveries;
+  T_map_recovery_start_ = in.T_map_base, recovery_start_s_ = in.stamp_s;
   backing_up_ = !backing_up_;  // alternate: back up first, then rotate, ...
   if (backing_up_) backup_.start(in.T_map_base, in.stamp_s);
   else rotate_.start(in.T_map_base, in.stamp_s);
@@ -353,7 +354,20 @@ NavOutput NavigatorCore::recover(const NavInput& in) {
                                           dwa_.params().scan_margin_m);
   const control::RecoveryStep s = backing_up_ ? backup_.step(in.T_map_base, in.velocity, in.stamp_s, checker)
                                               : rotate_.step(in.T_map_base, in.velocity, in.stamp_s, checker);
-  if (s.status == control::RecoveryStatus::Running) return running(s.cmd);
+  // A recovery that has not moved the base at all by now: the base does not follow the commands.
+  const auto& nav = cfg_.navigator;
+  const bool unmoved = (in.T_map_base.translation() - T_map_recovery_start_.translation()).norm() < 0.02 &&
+                       std::abs(common::wrapAngle(in.T_map_base.yaw - T_map_recovery_start_.yaw)) < 2 * M_PI / 180;
+  const bool stalled = s.status == control::RecoveryStatus::Running && unmoved &&
+                       in.stamp_s - recovery_start_s_ >= nav.recovery_stall_s;
+  if (s.status == control::RecoveryStatus::Running && !stalled) return running(s.cmd);
+  stalled_in_row_ = stalled || (s.status == control::RecoveryStatus::TimedOut && unmoved) ? stalled_in_row_ + 1 : 0;
+  if (nav.max_stalled_recoveries > 0 && stalled_in_row_ >= nav.max_stalled_recoveries) {
+    char why[160];
+    std::snprintf(why, sizeof why, "the base did not move in %d recoveries in a row (%.1f s each)", stalled_in_row_,
+                  nav.recovery_stall_s);
+    return fail(FailureReason::Stuck, why);
+  }
   T_map_recovered_ = in.T_map_base;
   oscillation_.reset();
   progress_.reset();

@@ -233,3 +233,97 @@ TEST(Dwa, ApproachThenRotateInPlaceReachesTheGoalPose) {
   EXPECT_GT(rotating_cycles, 5);
   EXPECT_LT(k * 0.1, 25.0);
 }
+
+namespace {
+// A 1 m/s robot with the shipped window (2 s rollouts, 16 x 21 samples, 1.5 m carrot).
+DwaParams fastRobot() {
+  DwaParams p;
+  p.max_v_mps = 1.0, p.acc_v_mps2 = 1.0, p.max_w_radps = M_PI / 2, p.acc_w_radps2 = M_PI;
+  p.sim_time_s = 2.0, p.v_samples = 16;
+  return p;
+}
+CriticParams shippedCritics() {
+  CriticParams c;
+  c.path_distance_weight = 0.6;
+  return c;
+}
+}  // namespace
+
+// The path and goal critics look as far as the fastest rollout reaches: a robot
+// at its top speed on a straight path keeps it (they used to stop at the 1.5 m
+// carrot, which held a 1 m/s robot at 0.77 m/s with 2 s rollouts).
+TEST(Dwa, FastRobotKeepsItsTopSpeedOnAStraightPath) {
+  const planning::Costmap cm = scene::costmapOf(scene::boxes(20, 4, {}), 0.25);
+  for (const char* metric : {"grid"}) {  // the shipped metric (euclidean keeps its 1.5 m carrot)
+    CriticParams c = shippedCritics();
+    c.goal_distance_metric = metric;
+    DwaController dwa(fastRobot(), c, planning::Footprint::circle(0.25));
+    const auto path = scene::line({1, 2}, {19, 2});
+    const planning::GridDistanceField field = planning::distanceFromGoal(cm, path.back(), false, {0, 0}, {20, 4});
+    Pose2 T(1, 2, 0);
+    Velocity2 v{0.0, 0.0};
+    for (int k = 0; k < 40; ++k) {  // 4 s from standstill
+      const ControlResult r = dwa.computeCommand({T, v, path, cm, kNoScan, &field});
+      ASSERT_EQ(r.status, ControlStatus::Ok);
+      v = r.cmd;
+      T = scene::drive(T, v, 0.1);
+    }
+    EXPECT_GE(v.v_mps, 0.99) << metric;
+    EXPECT_NEAR(T.y, 2.0, 0.02) << metric;
+  }
+}
+
+// Near the goal a rollout is scored up to its pose nearest the goal: the robot
+// does not creep in at (distance left) / sim_time but arrives at speed (the
+// navigator's approach cap is what brakes it).
+TEST(Dwa, DoesNotCreepTowardsAGoalWithinTheHorizon) {
+  const planning::Costmap cm = scene::costmapOf(scene::boxes(10, 4, {}), 0.25);
+  DwaController dwa(fastRobot(), shippedCritics(), planning::Footprint::circle(0.25));
+  const auto path = scene::line({1, 2}, {5, 2});
+  Pose2 T(4, 2, 0);  // 1 m before the goal at 0.8 m/s
+  const ControlResult r = dwa.computeCommand({T, {0.8, 0.0}, path, cm, kNoScan});
+  ASSERT_EQ(r.status, ControlStatus::Ok);
+  EXPECT_GE(r.cmd.v_mps, 0.8);  // was 0.7: the 2 s rollouts overshot the goal and the critics slowed it
+  Velocity2 v{0.8, 0.0};
+  double t = 0;
+  for (; t < 5 && (T.translation() - path.back()).norm() > 0.3; t += 0.1) {
+    v = dwa.computeCommand({T, v, path, cm, kNoScan}).cmd;
+    T = scene::drive(T, v, 0.1);
+  }
+  EXPECT_LT(t, 1.2);  // 0.7 m at ~0.8 m/s
+}
+
+// A robot that has drifted into the inflation band next to a wall (every
+// rollout "collides" with the inscribed zone): without the escape pass DWA
+// brakes into recoveries; with it the exact footprint finds a legal rollout that
+// touches no lethal cell and no scan point within the escape margin.
+TEST(Dwa, EscapePassDrivesOutOfTheInscribedBand) {
+  const auto grid = scene::boxes(8, 4, {{0, 0, 8, 1.0}});  // wall up to y = 1
+  const planning::Costmap cm = scene::costmapOf(grid, 0.325);  // the navigator's planning inflation
+  const Pose2 T(3, 1.27, 0.0);  // centre 0.295 m from the wall cells: inside the 0.325 m inscribed band
+  ASSERT_GE(cm.costAt(T.translation()), planning::cost::kInscribed);
+  std::vector<Eigen::Vector2d> scan;
+  for (double x = -2; x <= 2; x += 0.05) scan.emplace_back(x, -0.27);  // the wall in the base frame
+  const auto path = scene::line({3, 1.27}, {7, 1.8});
+  DwaParams strict = fastRobot();
+  const ControlResult stuck = DwaController(strict, shippedCritics(), planning::Footprint::circle(0.25))
+                                  .computeCommand({T, {0.2, 0.0}, path, cm, scan});
+  EXPECT_EQ(stuck.status, ControlStatus::NoLegalTrajectory);
+  DwaParams escape = strict;
+  escape.escape_scan_margin_m = 0.02;
+  const ControlResult r = DwaController(escape, shippedCritics(), planning::Footprint::circle(0.25))
+                              .computeCommand({T, {0.2, 0.0}, path, cm, scan});
+  ASSERT_EQ(r.status, ControlStatus::Ok);
+  EXPECT_TRUE(r.escaped);
+  for (const Pose2& P : r.best.poses) {
+    EXPECT_GT(P.y - 1.0, 0.25) << "footprint on the wall at x " << P.x;
+    for (const auto& p : scan) EXPECT_GT(((T * p) - P.translation()).norm(), 0.25 + 0.02 - 1e-9);
+  }
+  // A pose really touching the wall stays illegal in both passes.
+  const Pose2 touching(3, 1.2, 0.0);
+  std::vector<Eigen::Vector2d> near;
+  for (double x = -2; x <= 2; x += 0.05) near.emplace_back(x, -0.2);
+  const ControlResult none = DwaController(escape, shippedCritics(), planning::Footprint::circle(0.25))
+                                 .computeCommand({touching, {0.0, 0.0}, path, cm, near});
+  EXPECT_EQ(none.status, ControlStatus::NoLegalTrajectory);
+}

@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <limits>
 
+#include <cstdio>
+
+#include "slamnav/config/Loader.h"
 #include "slamnav/navigation/NavigatorCore.h"
 
 using namespace slamnav;
@@ -53,6 +56,7 @@ struct Drive {
   NavOutput last;
   common::Pose2 T;
   int contacts = 0;
+  double t_s = 0;  ///< when the drive ended
 };
 
 // Closed loop at 10 Hz; `moves` = false gives a robot that ignores commands.
@@ -64,6 +68,7 @@ Drive drive(NavigatorCore& nav, const planning::OccupancyGrid& world, common::Po
   for (double t = 0; t < max_s; t += 0.1) {
     d.last = nav.step({t, T, v, scan(world, T)});
     if (d.phases.empty() || d.phases.back() != d.last.phase) d.phases.push_back(d.last.phase);
+    d.t_s = t;
     if (d.last.phase == NavPhase::Arrived || d.last.phase == NavPhase::Failed) break;
     if (!moves) continue;
     v = d.last.cmd;
@@ -162,6 +167,33 @@ TEST(NavigatorCore, RobotThatDoesNotMoveEndsStuckAfterTimeLimitedRecoveries) {
   EXPECT_EQ(d.last.reason, FailureReason::Stuck) << d.last.detail;
   EXPECT_EQ(nav.stats().recoveries, 2);
   EXPECT_NE(std::find(d.phases.begin(), d.phases.end(), NavPhase::Recovering), d.phases.end());
+}
+
+// With the shipped settings a base that ignores every command is reported
+// stuck (typed) after the first no-progress window and two stalled recoveries:
+// 10 s + 2 s + 10 s + 2 s, not after 6 full recovery cycles (was 67 s measured).
+TEST(NavigatorCore, BaseThatDoesNotMoveIsReportedStuckWithinHalfAMinute) {
+  config::Loader l(config::IniFile::load(std::string(SLAMNAV_SOURCE_DIR) + "/ini/navigate.ini"));
+  const NavigatorConfig c = loadNavigatorConfig(l);
+  const auto world = room();
+  NavigatorCore nav(c, world, planning::Footprint::circle(0.25));
+  nav.setGoals({{Eigen::Vector2d(8, 8), 0.3}});
+  const Drive d = drive(nav, world, common::Pose2(2, 2, 0.8), 120, /*moves=*/false);
+  ASSERT_EQ(d.last.phase, NavPhase::Failed);
+  EXPECT_EQ(d.last.reason, FailureReason::Stuck) << d.last.detail;
+  EXPECT_NE(d.last.detail.find("did not move"), std::string::npos) << d.last.detail;
+  EXPECT_EQ(nav.stats().recoveries, 2);
+  EXPECT_GT(d.t_s, c.progress.time_allowance_s);
+  EXPECT_LT(d.t_s, 2 * (c.progress.time_allowance_s + c.navigator.recovery_stall_s) + 1.0);
+  // Without the stall rule the same base is reported only after max_recoveries full cycles.
+  NavigatorConfig old = c;
+  old.navigator.max_stalled_recoveries = 0;
+  NavigatorCore slow(old, world, planning::Footprint::circle(0.25));
+  slow.setGoals({{Eigen::Vector2d(8, 8), 0.3}});
+  const Drive e = drive(slow, world, common::Pose2(2, 2, 0.8), 200, /*moves=*/false);
+  ASSERT_EQ(e.last.reason, FailureReason::Stuck) << e.last.detail;
+  EXPECT_GT(e.t_s, 2 * d.t_s);
+  std::printf("base that does not move: stuck after %.1f s (without the stall rule %.1f s)\n", d.t_s, e.t_s);
 }
 
 TEST(NavigatorCore, RequestTimeLimit) {

@@ -31,6 +31,17 @@ TEST(NavigatorScenarios, OpenSpaceArrivesWithoutCollision) {
   EXPECT_LT(*r.pathRatio(), 1.3);
 }
 
+// Time to goal: in the open a 1 m/s robot drives at its top speed (measured
+// 15.5 s for 13.7 m incl. the start turn and the goal approach; MRPT's navigator
+// 14.4-14.6 s; before the critics' horizon fix 21.1 s, a 0.65 m/s average).
+TEST(NavigatorScenarios, OpenSpaceIsDrivenNearTopSpeed) {
+  const auto r = run("open_space");
+  ASSERT_EQ(r.outcome, "arrived") << r.reason;
+  const double v_max = 1.0;  // scenarios/open_space.ini [robot] max_v_mps
+  EXPECT_GE(r.path_length_m / r.time_s, 0.85 * v_max) << r.time_s << " s for " << r.path_length_m << " m";
+  EXPECT_LT(r.time_s, 16.5);
+}
+
 TEST(NavigatorScenarios, OfficeCorridorsArrivesWithoutCollision) {
   const auto r = run("office_corridors");
   EXPECT_EQ(r.outcome, "arrived") << r.reason;

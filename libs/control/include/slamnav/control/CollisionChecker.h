@@ -17,9 +17,12 @@ class CollisionChecker {
  public:
   /// scan_points_base: obstacle points in the base frame at T_map_base_now.
   /// The costmap and footprint must outlive the checker.
+  /// exact_footprint: contact only when a lethal cell is under the true
+  /// footprint (the inscribed band of the costmap is ignored): the escape check
+  /// for a robot that has drifted into the planner's margin (a doorway).
   CollisionChecker(const planning::Costmap& costmap, const planning::Footprint& footprint,
                    const common::Pose2& T_map_base_now, const std::vector<Eigen::Vector2d>& scan_points_base,
-                   double scan_margin_m);
+                   double scan_margin_m, bool exact_footprint = false);
 
   bool collides(const common::Pose2& T_map_base) const;
   /// Index of the first colliding pose of the trajectory, or -1.
@@ -28,12 +31,14 @@ class CollisionChecker {
  private:
   bool costmapCollides(const common::Pose2& T_map_base) const;
   bool scanCollides(const common::Pose2& T_map_base) const;
+  bool lethalUnderFootprint(const common::Pose2& T_map_base) const;
 
   const planning::Costmap& costmap_;
   const planning::Footprint& footprint_;
   common::Pose2 T_base_map_now_;
   double margin_m_;
   double reach_m_;  ///< circumscribed radius + margin
+  bool exact_ = false;
   std::uint8_t polygon_check_cost_;  ///< centre cost from which polygon edges are checked
   // Scan points bucketed on a square grid of reach_m_ cells in the base frame "now".
   Eigen::Vector2d bucket_origin_;

@@ -7,6 +7,7 @@
 #include "slamnav/planning/GridDistanceField.h"
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -44,5 +45,13 @@ class Critic {
 };
 
 using CriticList = std::vector<std::unique_ptr<Critic>>;
+
+/// Arc length the path and goal critics look along the path: the carrot
+/// distance, or the farthest a rollout at the top speed gets when that is
+/// farther (else every rollout beyond the carrot looks off the path and a fast
+/// robot is held near lookahead / sim_time; measured 0.77 of a 1 m/s top speed).
+inline double criticHorizonM(const DwaParams& dwa, double lookahead_m) {
+  return std::max(lookahead_m, dwa.max_v_mps * dwa.sim_time_s);
+}
 
 }  // namespace slamnav::control

@@ -40,6 +40,7 @@ struct ControlResult {
   Trajectory best;     ///< the chosen rollout (empty poses when none)
   double best_cost = 0;
   std::size_t evaluated = 0, legal = 0;
+  bool escaped = false;  ///< legal only with the exact footprint (DwaParams::escape_scan_margin_m)
 };
 
 class DwaController {

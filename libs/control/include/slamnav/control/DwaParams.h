@@ -17,6 +17,11 @@ struct DwaParams {
   int v_samples = 11;
   int w_samples = 21;
   double scan_margin_m = 0.05;  ///< raw scan points closer than footprint + this are contact
+  /// No rollout legal (the robot has drifted into the planner's inflation margin,
+  /// e.g. in a doorway with a late pose): score again with the exact footprint
+  /// against lethal cells and this scan margin, so it can drive out instead of
+  /// braking into recoveries. Negative = no such second pass.
+  double escape_scan_margin_m = -1.0;  ///< off by default (the seed's DWA); ini/navigate.ini: 0.02
 
   template <class V>
   void visit(V& v) {
@@ -32,6 +37,8 @@ struct DwaParams {
     v.field("w_samples", w_samples, "angular velocity samples in the window", config::between(1, 1000));
     v.field("scan_margin_m", scan_margin_m, "safety margin around the footprint for raw scan points",
             config::nonNegative());
+    v.field("escape_scan_margin_m", escape_scan_margin_m,
+            "scan margin of the exact-footprint pass when no rollout is legal, negative = no such pass");
   }
   void validate() const {
     if (min_v_mps >= max_v_mps) throw config::InvalidParam("min_v_mps", "must be below max_v_mps");

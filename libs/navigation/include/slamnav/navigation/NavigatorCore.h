@@ -123,6 +123,9 @@ class NavigatorCore {
   bool narrowed_ = false;  ///< static_ was rebuilt for the inscribed radius
   bool backing_up_ = false;  ///< which recovery is running
   common::Pose2 T_map_recovered_;
+  common::Pose2 T_map_recovery_start_;  ///< where the running recovery started
+  double recovery_start_s_ = 0;
+  int stalled_in_row_ = 0;  ///< recoveries in a row that did not move the base
   double lost_since_s_ = 0, lost_yaw_rad_ = 0, lost_last_s_ = 0;  ///< relocalizing: start, integrated spin
   double lost_dir_ = 1;  ///< spin direction (+1 left)
   bool align_pending_ = false;  ///< a new path: turn to its heading first (align_to_path_deg)

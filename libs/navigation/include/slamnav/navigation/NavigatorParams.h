@@ -40,6 +40,13 @@ struct NavigatorParams {
   int max_no_legal_cycles = 10;         ///< cycles without a legal rollout before recovering
   int max_recoveries = 6;               ///< consecutive recoveries without progress before "stuck"
   double recovery_reset_m = 1.0;        ///< travel after a recovery that resets the count
+  /// A recovery that has moved the base less than 2 cm and 2 deg after this
+  /// long ends there as "stalled" (the base does not follow the commands).
+  double recovery_stall_s = 2.0;
+  /// Stalled recoveries in a row that fail the request as stuck (0 = only
+  /// max_recoveries counts): a base that does not move is reported in about
+  /// time_allowance_s + this x (recovery_stall_s + time_allowance_s), not after max_recoveries full cycles.
+  int max_stalled_recoveries = 2;
   double time_limit_s = 0.0;            ///< whole-request budget (0 = none)
   int scan_bins = 360;                  ///< bearing bins of the pseudo-scan built from obstacle points
   /// Approaching a goal the speed is capped at sqrt(2 a d) (d: distance left),
@@ -77,6 +84,10 @@ struct NavigatorParams {
             config::between(0, 1000));
     v.field("recovery_reset_m", recovery_reset_m, "travel after a recovery that resets the count",
             config::positive());
+    v.field("recovery_stall_s", recovery_stall_s, "a recovery that has not moved the base after this long ends as stalled",
+            config::positive());
+    v.field("max_stalled_recoveries", max_stalled_recoveries,
+            "stalled recoveries in a row that fail as stuck, 0 = only max_recoveries", config::between(0, 1000));
     v.field("time_limit_s", time_limit_s, "budget of one request, 0 = none", config::nonNegative());
     v.field("scan_bins", scan_bins, "bearing bins of the pseudo-scan fed to the dynamic layer",
             config::between(8, 100000));

@@ -4,8 +4,10 @@
 // towards the carrot lowers the cost, so a path behind the robot is found.
 // With metric "grid" and a distance field from the goal in the context, the
 // cost is the travel distance over the costmap instead: (D(forward point) -
-// D(robot) + lookahead) / lookahead, clamped to [0, 2] (unreachable = 2), so
-// rollouts into an obstacle corner do not look like progress.
+// D(robot) + R) / lookahead, clamped to [0, R / lookahead + 1] (unreachable =
+// the upper bound), R = max(lookahead, max_v * sim_time + forward_m): the
+// fastest rollout's progress still counts, and rollouts into an obstacle
+// corner do not look like progress.
 #pragma once
 
 #include "slamnav/control/Critic.h"
@@ -26,6 +28,7 @@ class GoalDistanceCritic : public Critic {
   Eigen::Vector2d carrot_ = Eigen::Vector2d::Zero();
   const planning::GridDistanceField* field_ = nullptr;  ///< this cycle's, when used
   double robot_distance_m_ = 0;
+  double reach_m_ = 0;  ///< progress that costs 0: max(lookahead, max_v * sim_time + forward)
 };
 
 /// Index of the path point lookahead_m of arc length after `from` (or the last).

@@ -1,5 +1,6 @@
-// Offset of the rollout's end from the local stretch of the global path
-// (closest point to the carrot), over path_distance_scale_m.
+// Offset of the rollout's end (or of its middle pose, when larger) from the local stretch of the global path
+// (closest point to the carrot, or to the rollouts' reach when farther:
+// criticHorizonM), over path_distance_scale_m.
 #pragma once
 
 #include "slamnav/control/Critic.h"
@@ -15,6 +16,7 @@ class PathDistanceCritic : public Critic {
   double score(const Trajectory& t) const override;
 
  private:
+  double offset(const Eigen::Vector2d& p) const;  ///< distance to the local stretch
   double lookahead_m_, scale_m_;
   std::vector<Eigen::Vector2d> local_;  ///< path points the rollouts can reach
 };
