@@ -2,6 +2,8 @@
 // column), CAMD re-ordering of the re-eliminated set, wildfire back-substitution.
 #include "slamnav/backend/IncrementalCholesky.h"
 
+#include "CholeskyKernels.h"
+
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cassert>
@@ -15,48 +17,8 @@
 #endif
 
 namespace slamnav::backend {
-namespace {
 
-using Stride = Eigen::OuterStride<>;
-using MapM = Eigen::Map<Eigen::MatrixXd, 0, Stride>;
-using CMapM = Eigen::Map<const Eigen::MatrixXd, 0, Stride>;
-
-using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 15, 1>;
-
-/// acc (ri × cj, leading dimension ri) −= A (ri × k, ld_a) · Bᵀ (B: cj × k, ld_b); fixed sizes for 3- and 6-blocks.
-inline void subtractOuter(double* acc, const double* A, int lda, const double* B, int ldb, int ri, int cj, int k) {
-  if (ri == 3 && cj == 3 && k == 3) {
-    Eigen::Map<Eigen::Matrix3d>(acc).noalias() -=
-        Eigen::Map<const Eigen::Matrix3d, 0, Stride>(A, Stride(lda)) *
-        Eigen::Map<const Eigen::Matrix3d, 0, Stride>(B, Stride(ldb)).transpose();
-  } else if (ri == 6 && cj == 6 && k == 6) {
-    using M6 = Eigen::Matrix<double, 6, 6>;
-    Eigen::Map<M6>(acc).noalias() -=
-        Eigen::Map<const M6, 0, Stride>(A, Stride(lda)) * Eigen::Map<const M6, 0, Stride>(B, Stride(ldb)).transpose();
-  } else {
-    MapM(acc, ri, cj, Stride(ri)).noalias() -= CMapM(A, ri, k, Stride(lda)) * CMapM(B, cj, k, Stride(ldb)).transpose();
-  }
-}
-
-/// out (r) −= A (r × c, ld) · x, or with `transpose` out (c) −= Aᵀ x.
-inline void subtractProduct(Vec& out, const double* A, int ld, int r, int c, const Eigen::VectorXd& x, bool transpose) {
-  if (r == 3 && c == 3) {
-    const Eigen::Map<const Eigen::Matrix3d, 0, Stride> M(A, Stride(ld));
-    if (transpose) out.noalias() -= M.transpose() * Eigen::Map<const Eigen::Vector3d>(x.data());
-    else out.noalias() -= M * Eigen::Map<const Eigen::Vector3d>(x.data());
-  } else if (r == 6 && c == 6) {
-    const Eigen::Map<const Eigen::Matrix<double, 6, 6>, 0, Stride> M(A, Stride(ld));
-    using V6 = Eigen::Matrix<double, 6, 1>;
-    if (transpose) out.noalias() -= M.transpose() * Eigen::Map<const V6>(x.data());
-    else out.noalias() -= M * Eigen::Map<const V6>(x.data());
-  } else {
-    const CMapM M(A, r, c, Stride(ld));
-    if (transpose) out.noalias() -= M.transpose() * x;
-    else out.noalias() -= M * x;
-  }
-}
-
-}  // namespace
+using namespace cholesky_kernels;
 
 double* ColumnAccumulator::block(int i) { return owner_->accBlock(i); }
 
@@ -72,6 +34,10 @@ void IncrementalCholesky::addVariable(int dim, bool held) {
   is_dirty_.push_back(0);
   acc_off_.push_back(0);
   acc_stamp_.push_back(-1);
+  clique_.push_back(-1);
+  local_.push_back(-1);
+  mark_.push_back(0);
+  front_off_.push_back(-1);
 }
 
 void IncrementalCholesky::addEdge(int a, int b) {
@@ -100,6 +66,23 @@ bool IncrementalCholesky::update(const std::vector<int>& changed, const std::vec
   std::vector<char> in(dim_.size(), 0);
   std::vector<int> set;
   auto climb = [&](int v) {
+    if (mode_ == EliminationMode::Cliques) {
+      // Cliques are re-eliminated whole: the touched clique, then the cliques up to the root.
+      while (v >= 0 && !held_[v] && !in[v]) {
+        if (clique_[v] < 0) {  // never eliminated
+          in[v] = 1;
+          set.push_back(v);
+          break;
+        }
+        const Clique& c = cliques_[clique_[v]];
+        for (int u : c.cols) {
+          in[u] = 1;
+          set.push_back(u);
+        }
+        v = parent_[c.cols.back()];
+      }
+      return;
+    }
     for (; v >= 0 && !held_[v] && !in[v]; v = pos_[v] < 0 ? -1 : parent_[v]) {
       in[v] = 1;
       set.push_back(v);
@@ -121,22 +104,19 @@ bool IncrementalCholesky::updateAll(const std::vector<int>& last, const Assemble
 /// CAMD on the structure of the Schur complement of the set (H among the set
 /// plus, for each column outside whose parent is inside, the clique of its rows),
 /// `last` constrained after the others.
-std::vector<int> IncrementalCholesky::orderSet(const std::vector<int>& set, const std::vector<int>& last) const {
+std::vector<int> IncrementalCholesky::orderSet(const std::vector<int>& set, const std::vector<int>& last,
+                                               const std::vector<SepList>& orphans) const {
   const int n = static_cast<int>(set.size());
   std::vector<int> local(dim_.size(), -1);
   for (int i = 0; i < n; ++i) local[set[i]] = i;
   std::vector<std::vector<int>> nb(n);
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < n; ++i)
     for (int a : adj_[set[i]])
       if (local[a] >= 0) nb[i].push_back(local[a]);
-    for (const RowEntry& e : rowlist_[set[i]]) {
-      if (local[e.col] >= 0 || parent_[e.col] != set[i]) continue;
-      const auto& rows = col_[e.col].rows;  // an orphaned subtree: its rows form a clique
-      for (std::size_t r = 1; r < rows.size(); ++r)
-        for (std::size_t s = 1; s < rows.size(); ++s)
-          if (r != s) nb[local[rows[r]]].push_back(local[rows[s]]);
-    }
-  }
+  for (const auto& [rows, first] : orphans)  // an orphaned subtree: its separator forms a clique
+    for (std::size_t r = first; r < rows->size(); ++r)
+      for (std::size_t s = first; s < rows->size(); ++s)
+        if (r != s) nb[local[(*rows)[r]]].push_back(local[(*rows)[s]]);
   std::vector<int> Ap(n + 1, 0), Ai;
   for (int i = 0; i < n; ++i) {
     std::sort(nb[i].begin(), nb[i].end());
@@ -180,11 +160,18 @@ std::vector<int> IncrementalCholesky::orderSet(const std::vector<int>& set, cons
 }
 
 bool IncrementalCholesky::eliminate(std::vector<int> set, const std::vector<int>& last, const Assemble& assemble) {
+  if (mode_ == EliminationMode::Cliques) return eliminateCliques(std::move(set), last, assemble);
+  stats_ = CholeskyStats{};
   stats_.columns = set.size();
   if (set.empty()) return true;
-  const std::vector<int> order = orderSet(set, last);
   std::vector<char> in(dim_.size(), 0);
   for (int v : set) in[v] = 1;
+  std::vector<SepList> orphans;
+  for (int v : set)
+    for (const RowEntry& e : rowlist_[v])
+      if (!in[e.col] && parent_[e.col] == v) orphans.push_back({&col_[e.col].rows, 1});
+  stats_.orphans = orphans.size();
+  const std::vector<int> order = orderSet(set, last, orphans);
   // The set's old columns disappear from their rows' row lists (rows of a column are its ancestors, so in the set).
   for (int v : set) {
     auto& rl = rowlist_[v];
@@ -261,6 +248,7 @@ bool IncrementalCholesky::eliminateColumn(int j, const Assemble& assemble) {
 }
 
 std::vector<int> IncrementalCholesky::backSubstitute(std::vector<Eigen::VectorXd>& delta, double wildfire) {
+  if (mode_ == EliminationMode::Cliques) return backSubstituteCliques(delta, wildfire);
   using Item = std::pair<std::int64_t, int>;  // (order key, variable): latest first
   std::priority_queue<Item> queue;
   std::vector<char> queued(dim_.size(), 0);

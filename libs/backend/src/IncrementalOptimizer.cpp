@@ -125,10 +125,28 @@ UpdateResult IncrementalOptimizer::update() {
     const bool slice = params_.full_relinearize_every > 0;
     for (int it = 0; it < params_.max_iterations_per_update; ++it) {
       std::size_t count = 0;
+      auto tp = std::chrono::steady_clock::now();
       const std::vector<int> changed = relinearizePartial(slice && it == 0, true, count);
+      const auto seconds = [&tp] {
+        const auto now = std::chrono::steady_clock::now();
+        const double s = std::chrono::duration<double>(now - tp).count();
+        tp = now;
+        return s;
+      };
+      result.timing.relinearize += seconds();
       if (it > 0 && count == 0) break;
       result.relinearized += count;
-      if (!refactor(changed, false)) {
+      const bool ok = refactor(changed, false);
+      const double refactor_s = seconds();
+      if (chol_) {
+        const CholeskyStats& st = chol_->stats();
+        result.timing.order += st.order_s;
+        result.timing.symbolic += st.symbolic_s;
+        result.timing.assemble += st.assemble_s;
+        result.timing.numeric += std::max(0.0, refactor_s - st.order_s - st.symbolic_s - st.assemble_s);
+        result.cliques += st.cliques;
+      }
+      if (!ok) {
         result.failed = true;
         rebuild_ = true;
         for (std::size_t i = 0; i < before.vars.size(); ++i) graph_.setValue(before.vars[i], before.values[i]);

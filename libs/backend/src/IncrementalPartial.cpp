@@ -3,6 +3,7 @@
 // columns changed, gauge bookkeeping as components merge, H columns assembled
 // from the cached factor linearisations, and Δ → estimates.
 #include <algorithm>
+#include <chrono>
 
 #include "slamnav/backend/Gauge.h"
 #include "slamnav/backend/IncrementalOptimizer.h"
@@ -93,7 +94,8 @@ void IncrementalOptimizer::rebuildCholesky() {
   }
   for (int v = 0; v < nv; ++v)
     if (gauge.held[v] && !graph_.variables()[v].fixed) c.gauge[c.find(v)] = v;
-  chol_ = std::make_unique<IncrementalCholesky>();
+  chol_ = std::make_unique<IncrementalCholesky>(params_.factorization == "column" ? EliminationMode::Columns
+                                                                                : EliminationMode::Cliques);
   for (int v = 0; v < nv; ++v) chol_->addVariable(lin_[v].dim(), gauge.held[v]);
   for (std::size_t f = 0; f < cache_.size(); ++f) {
     const auto& vars = graph_.factorVariables(f);
@@ -176,6 +178,7 @@ void IncrementalOptimizer::assembleColumn(int j, ColumnAccumulator& acc) const {
 }
 
 void IncrementalOptimizer::backSubstitute(Before& before, UpdateResult& result) {
+  const auto t0 = std::chrono::steady_clock::now();
   const std::vector<int> solved = chol_->backSubstitute(delta_, params_.wildfire_threshold);
   for (int v : solved) {
     Variable x = lin_[v];
@@ -186,7 +189,10 @@ void IncrementalOptimizer::backSubstitute(Before& before, UpdateResult& result) 
       candidates_.push_back(v);
     }
   }
+  const auto t1 = std::chrono::steady_clock::now();
   updateChi2(solved);
+  result.timing.back_substitute += std::chrono::duration<double>(t1 - t0).count();
+  result.timing.chi2 += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   result.eliminated += chol_->stats().columns;
   result.back_substituted += solved.size();
 }

@@ -3,9 +3,12 @@
 // periodic full re-linearisation spread over several updates):
 //  - every variable whose Δ exceeds relinearize_threshold, largest first;
 //  - then the next slice of ⌈n / full_relinearize_every⌉ variables (by index,
-//    wrapping round) whose Δ exceeds wildfire_threshold (any non-zero Δ when
-//    that is 0; below it re-linearising changes nothing that back-substitution
-//    would propagate), so that every variable is
+//    wrapping round) whose Δ exceeds a tenth of relinearize_threshold
+//    (kPeriodicFraction; re-linearising a variable at a smaller Δ
+//    changes its Jacobians by less than the noise but forces its columns and
+//    their path to the root to be re-eliminated, which made the slice the
+//    largest cost of an update and grow with n) and wildfire_threshold (below it
+//    re-linearising changes nothing that back-substitution would propagate), so that every variable is
 //    re-linearised once per full_relinearize_every solving updates without the
 //    spike of re-linearising everything at once;
 //  - with max_update_columns (factorization = partial) a variable is taken only
@@ -18,6 +21,10 @@
 #include "slamnav/backend/IncrementalOptimizer.h"
 
 namespace slamnav::backend {
+
+namespace {
+constexpr double kPeriodicFraction = 0.1;  ///< the periodic slice's |Δ| gate, as a fraction of relinearize_threshold
+}  // namespace
 
 /// Marks v and its elimination-tree ancestors as re-eliminated in this update
 /// (tentatively: tentative_ lists them until accepted or rolled back); returns
@@ -97,10 +104,13 @@ std::vector<int> IncrementalOptimizer::selectRelinearization(bool slice, bool bu
   if (slice && params_.full_relinearize_every > 0 && nv > 0) {
     const std::size_t every = static_cast<std::size_t>(params_.full_relinearize_every);
     const std::size_t n = (nv + every - 1) / every;
+    // factorization = column is session 3's update as it was: the slice gated at wildfire_threshold only.
+    const double fraction = params_.factorization == "column" ? 0.0 : kPeriodicFraction;
+    const double gate = std::max(params_.wildfire_threshold, fraction * params_.relinearize_threshold);
     for (std::size_t k = 0; k < n; ++k) {
       if (slice_cursor_ >= nv) slice_cursor_ = 0;
       const int v = static_cast<int>(slice_cursor_);
-      if (state[v] != 2 && delta_[v].size() > 0 && delta_[v].cwiseAbs().maxCoeff() > params_.wildfire_threshold) {
+      if (state[v] != 2 && delta_[v].size() > 0 && delta_[v].cwiseAbs().maxCoeff() > gate) {
         if (!fits(v, false)) break;  // resume here at the next update
         out.push_back(v);
         state[v] = 2;

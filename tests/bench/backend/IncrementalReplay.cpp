@@ -111,6 +111,14 @@ ReplayStats replayIncremental(const backend::PoseGraph& g, const backend::Increm
         s.eliminated += static_cast<double>(r.eliminated);
         s.back_substituted += static_cast<double>(r.back_substituted);
         s.columns.push_back(static_cast<double>(r.eliminated));
+        s.cliques += static_cast<double>(r.cliques);
+        s.timing.relinearize += r.timing.relinearize;
+        s.timing.order += r.timing.order;
+        s.timing.symbolic += r.timing.symbolic;
+        s.timing.assemble += r.timing.assemble;
+        s.timing.numeric += r.timing.numeric;
+        s.timing.back_substitute += r.timing.back_substitute;
+        s.timing.chi2 += r.timing.chi2;
         return r.solved;
       });
   s.chi2 = s.finished ? opt.chi2() : 0;

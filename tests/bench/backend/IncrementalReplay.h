@@ -20,6 +20,8 @@ struct ReplayStats {
   std::vector<char> solved;      ///< per update: a linear solve happened
   std::vector<int> span;         ///< per update: newest − oldest pose index of its edge (loop span)
   bool finished = true;          ///< false: stopped at the time cap
+  backend::UpdateTiming timing;  ///< summed over the updates (partial factorisations)
+  double cliques = 0;            ///< cliques re-eliminated, summed
   double mean_ms() const;
   double percentile_ms(double p) const;
   double max_ms() const;

@@ -63,6 +63,11 @@ Row runFile(const std::string& path, double mrpt_cap_s) {
   if (row.planar) {
     std::fprintf(stderr, "%s: mrpt (cap %.0f s)...\n", row.name.c_str(), mrpt_cap_s);
     row.mrpt = bench::solveWithMrpt(g, 100, mrpt_cap_s);
+    // Best of 3 like ours and Ceres when one run is under 5 s.
+    for (int i = 1; i < 3 && row.mrpt.finished && row.mrpt.seconds < 5.0; ++i) {
+      const bench::ReferenceResult again = bench::solveWithMrpt(g, 100, mrpt_cap_s);
+      if (again.finished && again.seconds < row.mrpt.seconds) row.mrpt = again;
+    }
     row.mrpt_chi2 = g.chi2(row.mrpt.values);
   }
   return row;
@@ -82,13 +87,26 @@ struct Contender {
 /// The incremental contenders, in table order; the first is the default the ratios refer to.
 std::vector<Contender> contenders() {
   const backend::IncrementalParams d;
-  backend::IncrementalParams old = d, budget = d, full = d;
-  old.relinearize_threshold = 0.01;
+  backend::IncrementalParams column = d, budget = d, full = d;
+  column.factorization = "column";
   budget.max_update_columns = 200;
   full.factorization = "full";
+  if (const char* x = std::getenv("BENCH_TRY")) {  // profiling: "key=value,..." on top of the defaults, one contender
+    backend::IncrementalParams t = d;
+    std::stringstream list(x);
+    for (std::string kv; std::getline(list, kv, ',');) {
+      const std::string k = kv.substr(0, kv.find('=')), v = kv.substr(kv.find('=') + 1);
+      if (k == "full_relinearize_every") t.full_relinearize_every = std::atoi(v.c_str());
+      else if (k == "wildfire_threshold") t.wildfire_threshold = std::atof(v.c_str());
+      else if (k == "relinearize_threshold") t.relinearize_threshold = std::atof(v.c_str());
+      else if (k == "factorization") t.factorization = v;
+      else if (k == "max_update_columns") t.max_update_columns = std::atoi(v.c_str());
+    }
+    return {{std::string("try ") + x, t}};
+  }
   return {{"partial (defaults)", d},
-          {"partial, relinearize_threshold=0.01", old},
           {"partial, max_update_columns=200", budget},
+          {"column partial (session 3)", column},
           {"full", full}};
 }
 
@@ -104,6 +122,17 @@ ReplayRow replayFile(const std::string& path, int batch_every, double cap_s) {
     std::fprintf(stderr, "  mean %.3f ms, p95 %.3f, max %.1f, columns/solve %.1f, back-substituted/solve %.1f\n",
                  r.mean_ms(), r.percentile_ms(0.95), r.max_ms(), r.eliminated / std::max<double>(1, r.solves),
                  r.back_substituted / std::max<double>(1, r.solves));
+    const auto& t = r.timing;
+    std::fprintf(stderr,
+                 "  per solve ms: relinearize %.3f, order %.3f, symbolic %.3f, assemble %.3f, numeric %.3f, "
+                 "back-substitute %.3f, chi2 %.3f, rest %.3f; cliques/solve %.1f\n",
+                 1e3 * t.relinearize / std::max<double>(1, r.solves), 1e3 * t.order / std::max<double>(1, r.solves),
+                 1e3 * t.symbolic / std::max<double>(1, r.solves), 1e3 * t.assemble / std::max<double>(1, r.solves),
+                 1e3 * t.numeric / std::max<double>(1, r.solves),
+                 1e3 * t.back_substitute / std::max<double>(1, r.solves), 1e3 * t.chi2 / std::max<double>(1, r.solves),
+                 1e3 * (r.total_s - t.relinearize - t.order - t.symbolic - t.assemble - t.numeric - t.back_substitute -
+                        t.chi2) / std::max<double>(1, r.solves),
+                 r.cliques / std::max<double>(1, r.solves));
     if (std::getenv("BENCH_PARTIAL_ONLY")) break;
   }
   std::fprintf(stderr, "%s: batch LM every %d updates...\n", row.name.c_str(), batch_every);
@@ -127,8 +156,9 @@ std::string table(const std::vector<Row>& rows, double cap, const std::string& c
        "iterations, from the file's guess; 'Ceres+chordal' starts Ceres from our chordal guess. Times include "
        "initialisation and problem set-up. MRPT: optimize_graph_spa_levmarq, 100 iterations, cap "
     << fmt("%.0f", cap)
-    << " s. Times for ours and Ceres are the best of 3 runs (1 run when Ceres takes > 5 s); MRPT runs once in a "
-       "child process. MRPT/ours compares wall times even though MRPT stops at a higher χ².\n\n"
+    << " s. Times for ours and Ceres are the best of 3 runs (1 run when Ceres takes > 5 s); MRPT runs in a "
+       "child process, best of 3 when one run takes < 5 s (else once). MRPT/ours compares wall times even though "
+       "MRPT stops at a higher χ². The machine is shared with other jobs: times compare within one run.\n\n"
     << "| file | poses / edges | init | ours χ² | it | s | Ceres χ² | it | s | χ² ours/Ceres | time ours/Ceres | "
        "Ceres+chordal χ² | s | MRPT χ² | MRPT s | MRPT/ours time |\n"
     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -155,21 +185,28 @@ std::string replayTable(const std::vector<ReplayRow>& rows, int batch_every, dou
     << "Each file's edges in the order a front end adds them (by their newest pose; City10000 lists all odometry "
        "first), the poses added just before their first edge (the first one fixed), "
        "one update per edge; times are wall time of add + update, single thread, all contenders in the same run. "
-       "'partial (defaults)' = default IncrementalParams: the Cholesky factor is kept and only changed columns and "
-       "their elimination-tree ancestors are re-eliminated (CAMD-ordered, newest variables last), wildfire "
-       "back-substitution (threshold " << fmt("%g", d.wildfire_threshold) << "), fluid re-linearisation of variables "
-       "whose Δ exceeds relinearize_threshold = " << fmt("%g", d.relinearize_threshold)
+       "'partial (defaults)' = default IncrementalParams: the Cholesky factor is kept in cliques (relaxed "
+       "fundamental supernodes); the affected cliques (changed columns, their elimination-tree ancestors, whole "
+       "cliques) are re-ordered by CAMD (newest variables last) and re-eliminated multifrontally with dense "
+       "kernels, every untouched subtree entering through its root clique's cached update matrix; wildfire "
+       "back-substitution over the clique tree (threshold " << fmt("%g", d.wildfire_threshold) << "), fluid "
+       "re-linearisation of variables whose Δ exceeds relinearize_threshold = " << fmt("%g", d.relinearize_threshold)
     << " (GTSAM's default), and the periodic full re-linearisation spread over " << d.full_relinearize_every
-    << " solving updates (a slice of n/" << d.full_relinearize_every << " variables each). "
-       "'relinearize_threshold=0.01' = the previous default; 'max_update_columns=200' = re-linearisations that "
-       "would re-eliminate more than 200 columns wait for the next solve (the new factors' own columns are never "
-       "deferred); 'full' = H rebuilt and the whole system re-factorised every solving update (same "
-       "re-linearisation policy); 'batch LM every " << batch_every << "' = leaves placed by composition and a "
-       "batch LM re-solve from the current estimate every " << batch_every << " updates and after the last. "
+    << " solving updates (a slice of n/" << d.full_relinearize_every << " variables each, those whose Δ exceeds "
+       "a tenth of relinearize_threshold). "
+       "'max_update_columns=200' = re-linearisations that would re-eliminate more than 200 columns wait for the "
+       "next solve (the new factors' own columns are never deferred); 'column partial (session 3)' = "
+       "factorization=column, last session's default: left-looking per block column re-elimination of the "
+       "changed columns and their ancestors (every descendant column with a row in the set is read), the "
+       "periodic slice taking every variable with Δ above the wildfire threshold; 'full' = H rebuilt and the "
+       "whole system re-factorised every solving update; 'batch LM every " << batch_every << "' = leaves placed "
+       "by composition and a batch LM re-solve from the current estimate every " << batch_every << " updates and "
+       "after the last. "
        "first/last 20 % = mean over the first and the last fifth of the updates; cols/solve = block columns "
        "re-eliminated per solving update (first / last fifth); span = mean newest − oldest pose index of the edges "
        "that caused a solve (first / last fifth). χ² vs batch = final χ² against the batch optimum of the whole file. "
-       "Contenders stop after " << fmt("%.0f", cap_s) << " s of updates ('stopped').\n\n"
+       "Contenders stop after " << fmt("%.0f", cap_s) << " s of updates ('stopped'). The machine is shared with "
+       "other jobs (2 cores): absolute times vary between runs, the contenders compare within one run.\n\n"
     << "| file | contender | updates | solves | mean ms | p50 ms | p95 ms | max ms | total s | first 20 % ms | "
        "last 20 % ms | cols/solve first / last | span first / last | final χ² | χ² vs batch |\n"
     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";

@@ -134,6 +134,53 @@ TEST(Incremental, PartialFactorisationStaysEqualToFullRefactorisationAcrossLoopC
   EXPECT_NEAR(a.chi2(), b.chi2(), 1e-8 * b.chi2());
 }
 
+TEST(Incremental, CliqueAndColumnFactorisationsGiveTheSameEstimatesAndMovedSets) {
+  // The clique (multifrontal, cached subtree updates) and the column (left-looking) re-elimination are
+  // the same algebra: with an exact back-substitution every update gives the same estimates, χ² and moved set.
+  for (unsigned seed : {4u, 5u}) {
+    const PoseGraph g = noisyLoops2(80, seed);
+    IncrementalParams cliques;
+    cliques.wildfire_threshold = 0;
+    cliques.full_relinearize_every = 0;  // the two modes gate the periodic slice differently
+    IncrementalParams columns = cliques;
+    columns.factorization = "column";
+    IncrementalOptimizer a(cliques), b(columns);
+    std::vector<UpdateResult> rb;
+    replay(g, b, [&](const UpdateResult& r) { rb.push_back(r); });
+    std::size_t k = 0, orphaned = 0;
+    replay(g, a, [&](const UpdateResult& r) {
+      ASSERT_FALSE(r.failed);
+      ASSERT_EQ(r.solved, rb[k].solved) << "update " << k;
+      auto ka = r.moved, kb = rb[k].moved;
+      std::sort(ka.begin(), ka.end());
+      std::sort(kb.begin(), kb.end());
+      EXPECT_EQ(ka, kb) << "update " << k;
+      EXPECT_NEAR(r.chi2, rb[k].chi2, 1e-9 * (1 + rb[k].chi2)) << "update " << k;
+      orphaned += r.cliques > 0 && r.eliminated < a.graph().variables().size() ? 1 : 0;
+      ++k;
+    });
+    EXPECT_LT(maxDistance(a.graph(), b.graph().variables()), 1e-9);
+    EXPECT_GT(orphaned, 20u);  // most solves re-eliminate only part of the factor
+  }
+}
+
+TEST(Incremental, CliqueFactorisationReachesTheBatchOptimumOnSe3WithLoops) {
+  std::vector<testing::Pose3> truth;
+  const PoseGraph g = testing::helixGraph3(60, 0.05, &truth);
+  IncrementalParams p;  // defaults: cliques, wildfire, fluid + sliced re-linearisation
+  IncrementalOptimizer opt(p);
+  std::size_t partial = 0;
+  replay(g, opt, [&](const UpdateResult& r) {
+    ASSERT_FALSE(r.failed);
+    if (r.solved && r.eliminated < opt.graph().variables().size() - 1) ++partial;
+  });
+  for (int i = 0; i < 3; ++i) opt.update();  // work off pending re-linearisations
+  const OptimizeResult batch = optimize(g, OptimizerParams{});
+  EXPECT_LT(opt.chi2(), 1e-6);
+  EXPECT_LT(maxDistance(opt.graph(), batch.values), 1e-3);
+  EXPECT_GT(partial, 5u);
+}
+
 TEST(Incremental, LocalLoopMovesOnlyItsNeighbourhoodAndABigLoopMovesTheLoop) {
   IncrementalOptimizer opt;
   const Eigen::Matrix3d info = Eigen::Vector3d(100, 100, 400).asDiagonal();
@@ -310,8 +357,28 @@ TEST(Incremental, DefaultModeEndsWithinATenthOfAPercentOfBatch) {
   }
 }
 
+TEST(Incremental, PeriodicSliceSkipsVariablesBelowATenthOfTheThreshold) {
+  // Default: the slice takes only variables whose |Δ| exceeds relinearize_threshold / 10.
+  IncrementalParams p;
+  p.relinearize_threshold = 1e9;  // neither the fluid re-linearisation nor the slice can take anything
+  p.full_relinearize_every = 5;
+  const PoseGraph g = noisyLoops2(60, 8);
+  IncrementalOptimizer opt(p);
+  std::size_t taken = 0;
+  replay(g, opt, [&](const UpdateResult& r) { taken += r.relinearized_variables.size(); });
+  EXPECT_EQ(taken, 0u);
+  p.relinearize_threshold = 0.1;
+  IncrementalOptimizer opt2(p);
+  replay(g, opt2, [&](const UpdateResult& r) {
+    for (const Key& k : r.relinearized_variables) (void)k;
+    taken += r.relinearized_variables.size();
+  });
+  EXPECT_GT(taken, 0u);
+}
+
 TEST(Incremental, RelinearisationSlicesCoverEveryVariable) {
   IncrementalParams p;
+  p.factorization = "column";     // session 3's slice: every variable with a Δ above wildfire_threshold
   p.relinearize_threshold = 1e9;  // only the slices re-linearise
   p.full_relinearize_every = 5;
   p.wildfire_threshold = 0;

@@ -19,7 +19,10 @@ struct TestFactor {
 
 class Problem {
  public:
-  explicit Problem(unsigned seed) : rng_(seed) {}
+  explicit Problem(unsigned seed, EliminationMode mode = EliminationMode::Cliques, int relax = 2)
+      : chol_(mode), rng_(seed) {
+    chol_.setRelaxRows(relax);
+  }
 
   int addVariable(int dim, bool held) {
     dims_.push_back(dim);
@@ -113,9 +116,20 @@ void expectConsistent(Problem& p, std::vector<Eigen::VectorXd>& delta) {
   }
 }
 
+struct ModeCase {
+  EliminationMode mode;
+  int relax;
+};
+const ModeCase kModes[] = {{EliminationMode::Cliques, 2}, {EliminationMode::Cliques, 0},
+                           {EliminationMode::Cliques, 50}, {EliminationMode::Columns, 0}};
+
 TEST(IncrementalCholesky, PartialUpdatesMatchADenseFactorisationThroughLoopsAndRelinearisation) {
+  // Every mode: cliques with the default relaxation, fundamental supernodes only, very relaxed
+  // (large cliques, many explicit zeros), and per-column left-looking.
+  for (const ModeCase& mc : kModes)
   for (unsigned seed : {1u, 2u, 3u}) {
-    Problem p(seed);
+    SCOPED_TRACE(::testing::Message() << "mode " << static_cast<int>(mc.mode) << " relax " << mc.relax << " seed " << seed);
+    Problem p(seed, mc.mode, mc.relax);
     std::mt19937 rng(seed + 100);
     std::vector<Eigen::VectorXd> delta;
     p.addVariable(3, /*held=*/true);
@@ -163,8 +177,38 @@ TEST(IncrementalCholesky, OdometryUpdatesReEliminateABoundedNumberOfColumns) {
   EXPECT_LE(worst, 15u);  // independent of the 400 variables
 }
 
+TEST(IncrementalCholesky, CliquesReattachUntouchedSubtreesThroughTheirCachedUpdates) {
+  // A long chain with local loops, then one loop to the far past: the untouched subtrees are
+  // re-attached (orphans), never re-eliminated, and the factor stays exact.
+  Problem p(21);
+  std::vector<Eigen::VectorXd> delta(1, Eigen::VectorXd::Zero(3));
+  p.addVariable(3, true);
+  std::size_t orphans = 0;
+  for (int i = 1; i < 200; ++i) {
+    p.addVariable(3, false);
+    delta.push_back(Eigen::VectorXd::Zero(3));
+    p.addFactor(i - 1, i);
+    std::vector<int> changed{i - 1, i};
+    if (i % 10 == 0) {
+      p.addFactor(i - 7, i);
+      changed.push_back(i - 7);
+    }
+    ASSERT_TRUE(p.chol_.update(changed, changed, p.assemble()));
+    orphans += p.chol_.stats().orphans;
+  }
+  p.addFactor(5, 199);
+  ASSERT_TRUE(p.chol_.update({5, 199}, {5, 199}, p.assemble()));
+  EXPECT_LT(p.chol_.stats().columns, 199u);
+  EXPECT_GT(p.chol_.stats().orphans, 0u);
+  EXPECT_GT(orphans, 100u);
+  EXPECT_GT(p.chol_.cliqueCount(), 0u);
+  expectConsistent(p, delta);
+}
+
 TEST(IncrementalCholesky, CovarianceEqualsTheDenseInverse) {
-  Problem p(11);
+  for (const ModeCase& mc : kModes) {
+  SCOPED_TRACE(::testing::Message() << "mode " << static_cast<int>(mc.mode) << " relax " << mc.relax);
+  Problem p(11, mc.mode, mc.relax);
   p.addVariable(3, true);
   for (int i = 1; i < 30; ++i) {
     p.addVariable(3, false);
@@ -194,6 +238,7 @@ TEST(IncrementalCholesky, CovarianceEqualsTheDenseInverse) {
                                        : Eigen::Matrix3d(inv.block<3, 3>(off[vars[r]], off[vars[c]]));
       EXPECT_LT((got - want).norm(), 1e-9 * (1 + want.norm())) << vars[r] << "," << vars[c];
     }
+  }
 }
 
 }  // namespace

@@ -1,7 +1,17 @@
 // Block-sparse Cholesky factor H = L Lᵀ (one block column per variable) that is
 // updated in place: after some columns of H change, only the changed columns
 // and their ancestors in the elimination tree are re-eliminated (iSAM2's
-// "top of the Bayes tree", Kaess et al. IJRR 2012 §4–5). The re-eliminated
+// "top of the Bayes tree", Kaess et al. IJRR 2012 §4–5).
+// EliminationMode::Cliques (default): the columns are grouped into cliques
+// (fundamental supernodes: a chain of columns with nested structure = one
+// Bayes-tree clique, frontal + separator); the affected cliques are
+// re-eliminated multifrontally with dense kernels (LLT / TRSM / SYRK on the
+// clique's front) and every untouched subtree enters only through its root
+// clique's cached update matrix (the Schur complement onto its separator,
+// iSAM2's cached marginal factor), so the cost is that of the affected cliques
+// and their direct children, not of all their descendants.
+// EliminationMode::Columns: left-looking per block column, reading every
+// descendant column that has a row in the affected set (session 3). The re-eliminated
 // set is re-ordered each time by constrained AMD (CAMD) with the variables of
 // the newest factors last, so chains stay short; the untouched columns keep
 // their values (they only depend on their own descendants). Back-substitution
@@ -40,11 +50,26 @@ class ColumnAccumulator {
 struct CholeskyStats {
   std::size_t columns = 0;  ///< block columns re-eliminated by the last update()
   std::size_t solved = 0;   ///< block rows recomputed by the last backSubstitute()
+  std::size_t cliques = 0;  ///< cliques re-eliminated by the last update() (Cliques mode)
+  std::size_t orphans = 0;  ///< untouched subtrees re-attached through their cached update matrix
+  std::size_t largest_front = 0;  ///< block rows of the largest front of the last update()
+  double order_s = 0, symbolic_s = 0, assemble_s = 0, numeric_s = 0;  ///< last update(): time per phase
 };
+
+enum class EliminationMode { Cliques, Columns };
 
 class IncrementalCholesky {
  public:
   using Assemble = std::function<void(int j, ColumnAccumulator& acc)>;
+
+  explicit IncrementalCholesky(EliminationMode mode = EliminationMode::Cliques) : mode_(mode) {}
+  EliminationMode mode() const { return mode_; }
+  /// Cliques mode: explicit zero block rows accepted per column when chaining a column into its
+  /// parent's clique (0: fundamental supernodes only). Takes effect at the next update.
+  void setRelaxRows(int rows) { relax_rows_ = rows; }
+  /// Cliques mode: number of live cliques and the doubles held in their cached update matrices.
+  std::size_t cliqueCount() const { return cliques_.size() - free_cliques_.size(); }
+  std::size_t cachedDoubles() const;
 
   /// Variables are numbered in the order they are added; held ones are not part of the system.
   void addVariable(int dim, bool held);
@@ -87,11 +112,30 @@ class IncrementalCholesky {
     int col, index;  ///< column k with L(this, k) ≠ 0 at block row `index` of k
   };
 
+  /// A Bayes-tree clique: frontal columns (elimination order) and the cached
+  /// update matrix of its subtree onto its separator.
+  struct Clique {
+    std::vector<int> cols;  ///< frontal variables, bottom to top
+    std::vector<int> sep;   ///< separator variables, in the order of U's block rows
+    std::vector<int> sep_off;  ///< scalar offset of each separator block in U (size sep + 1)
+    Eigen::MatrixXd U;      ///< Σ of the subtree's contributions to H(sep, sep) (symmetric)
+    Eigen::VectorXd u;      ///< and to the forward-solve right-hand side of sep
+    int parent = -1;
+    std::vector<int> children;
+  };
+  /// (list, first index used): the separator of an untouched subtree, a clique in the Schur complement.
+  using SepList = std::pair<const std::vector<int>*, std::size_t>;
+
   bool eliminate(std::vector<int> set, const std::vector<int>& last, const Assemble& assemble);
-  std::vector<int> orderSet(const std::vector<int>& set, const std::vector<int>& last) const;
+  bool eliminateCliques(std::vector<int> set, const std::vector<int>& last, const Assemble& assemble);
+  std::vector<int> backSubstituteCliques(std::vector<Eigen::VectorXd>& delta, double wildfire);
+  int newClique();
+  std::vector<int> orderSet(const std::vector<int>& set, const std::vector<int>& last,
+                            const std::vector<SepList>& orphans) const;
   bool eliminateColumn(int j, const Assemble& assemble);
   double* accBlock(int i);
 
+  EliminationMode mode_ = EliminationMode::Cliques;
   std::vector<int> dim_;
   std::vector<bool> held_;
   std::vector<std::int64_t> pos_;  ///< elimination order key, -1: not yet eliminated
@@ -110,6 +154,14 @@ class IncrementalCholesky {
   int stamp_ = 0;
   std::vector<double> acc_;
   ColumnAccumulator accumulator_;
+  // Cliques mode.
+  std::vector<Clique> cliques_;
+  std::vector<int> free_cliques_;
+  std::vector<int> clique_;  ///< clique of each variable, -1: none yet
+  std::vector<int> local_, mark_, front_off_;  ///< per-variable scratch
+  int mark_stamp_ = 0;
+  int relax_rows_ = 2;
+  std::vector<double> front_;  ///< dense front workspace
 };
 
 }  // namespace slamnav::backend

@@ -36,11 +36,12 @@ namespace slamnav::backend {
 
 struct IncrementalParams {
   double relinearize_threshold = 0.1;    ///< max |Δ| component (m or rad) before re-linearising a variable (GTSAM's default)
-  int full_relinearize_every = 50;       ///< a full re-linearisation spread over this many solving updates (0: never)
+  int full_relinearize_every = 50;       ///< a full re-linearisation spread over this many solving updates (0: never); it
+                                         ///< takes the variables whose |Δ| exceeds relinearize_threshold / 10
   int max_iterations_per_update = 1;     ///< Gauss–Newton steps per update (iSAM2 takes one)
   double move_threshold = 1e-4;          ///< a pose "moved" when it changed by more (m or rad)
   std::string linear_solver = "auto";   ///< factorization=full only
-  std::string factorization = "partial"; ///< partial: re-eliminate only what changed; full: everything each solve
+  std::string factorization = "partial"; ///< partial: re-eliminate only the affected cliques; column: per column (session 3); full: everything each solve
   double wildfire_threshold = 1e-4;      ///< back-substitution stops below this change of Δ (m or rad); 0: exact
   int max_update_columns = 0;            ///< partial: re-linearisation beyond this many re-eliminated columns waits (0: no limit)
 
@@ -49,7 +50,8 @@ struct IncrementalParams {
     v.field("relinearize_threshold", relinearize_threshold, "re-linearise a variable when |delta| exceeds (m/rad)",
             config::positive());
     v.field("full_relinearize_every", full_relinearize_every,
-            "a full re-linearisation spread over this many solving updates (a slice each), 0 = never",
+            "a full re-linearisation spread over this many solving updates (a slice each: the variables whose "
+            "|delta| exceeds a tenth of relinearize_threshold), 0 = never",
             config::nonNegative());
     v.field("max_iterations_per_update", max_iterations_per_update, "Gauss-Newton steps per update",
             config::atLeast(1));
@@ -58,8 +60,10 @@ struct IncrementalParams {
     v.field("linear_solver", linear_solver, "auto, eigen_ldlt or cholmod (factorization = full)",
             config::Choices{linearSolverNames()});
     v.field("factorization", factorization,
-            "partial: keep the Cholesky factor and re-eliminate only the changed part; full: refactorise everything",
-            config::Choices{{"partial", "full"}});
+            "partial: keep the Cholesky factor and re-eliminate only the affected cliques (multifrontal, cached "
+            "subtree updates); column: session 3's update (per block column, left-looking, periodic slice gated at "
+            "wildfire_threshold); full: refactorise everything",
+            config::Choices{{"partial", "column", "full"}});
     v.field("wildfire_threshold", wildfire_threshold,
             "back-substitution skips subtrees whose solution changes less than this (m/rad), 0 = exact",
             config::nonNegative());
@@ -68,6 +72,17 @@ struct IncrementalParams {
             config::nonNegative());
   }
   void validate() const {}
+};
+
+/// Where an update's time went (factorization = partial / column), seconds.
+struct UpdateTiming {
+  double relinearize = 0;      ///< choosing and re-linearising factors
+  double order = 0;            ///< CAMD of the re-eliminated set
+  double symbolic = 0;         ///< structure of the new columns, cliques (partial)
+  double assemble = 0;         ///< H columns from the cached linearisations
+  double numeric = 0;          ///< re-elimination without assembly
+  double back_substitute = 0;  ///< Lᵀ Δ = y and the new estimates
+  double chi2 = 0;             ///< χ² of the factors of the changed variables
 };
 
 struct UpdateResult {
@@ -85,6 +100,8 @@ struct UpdateResult {
   /// update, or deferred by max_update_columns; factorization = partial). The next solving update()
   /// takes them first; an update() with nothing added solves while any are pending.
   std::vector<Key> pending;
+  UpdateTiming timing;          ///< per phase (factorization = partial / column)
+  std::size_t cliques = 0;      ///< cliques re-eliminated (factorization = partial)
 };
 
 class IncrementalOptimizer {
