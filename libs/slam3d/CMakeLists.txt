@@ -4,7 +4,7 @@
 # Lio3DSession.cpp and Lio3DOutputs.cpp). Also the map factory that sees both
 # pipelines (slam::loadMapConfig, slam::makeMapSession).
 slamnav_add_library(slam3d
-  SOURCES src/Lio3DConfig.cpp src/KeyframeSelector3D.cpp src/ImuBuffer.cpp src/EuclideanFactors.cpp
+  SOURCES src/Lio3DConfig.cpp src/KeyframeSelector3D.cpp src/ImuBuffer.cpp src/WheelOdometryBuffer.cpp src/EuclideanFactors.cpp
           src/EdgeInformation.cpp src/KeyframeGraph3D.cpp src/GnssAlignment.cpp src/Lio3D.cpp src/Lio3DSession.cpp src/Lio3DOutputs.cpp
           src/MapFactory.cpp
   PUBLIC_DEPS slamnav::common slamnav::config slamnav::io slamnav::backend slamnav::imu slamnav::odometry3d

@@ -34,7 +34,13 @@ std::size_t KeyframeGraph3D::addKeyframe(double stamp_s, const Eigen::Isometry3d
   const std::size_t k = stamps_.size();
   const Eigen::Quaterniond q(T_map_base_guess.linear());
   const bool first = k == 0;
-  opt_.addVariable(Variable::makeSe3(poseKey(k), T_map_base_guess.translation(), q.normalized(), first));
+  const bool tilt_free = first && p_.imu_factors && p_.first_tilt_sigma_rad > 0;
+  opt_.addVariable(Variable::makeSe3(poseKey(k), T_map_base_guess.translation(), q.normalized(), first && !tilt_free));
+  if (tilt_free) {
+    Matrix6d w = Matrix6d::Identity() * 1e8;  // translation and yaw: the gauge
+    w(3, 3) = w(4, 4) = 1.0 / (p_.first_tilt_sigma_rad * p_.first_tilt_sigma_rad);
+    opt_.addFactor(std::make_shared<backend::PriorFactor3>(poseKey(k), T_map_base_guess.translation(), q.normalized(), w));
+  }
   stamps_.push_back(stamp_s);
   ++counts_.keyframes;
   if (!first) {
@@ -90,6 +96,18 @@ void KeyframeGraph3D::addLoop(std::size_t i, std::size_t j, const Eigen::Isometr
                                                                 information, backend::FactorRole::LoopClosure),
                  std::move(kernel));
   ++counts_.loops;
+  final_.reset();
+}
+
+void KeyframeGraph3D::addPlanarOdometry(std::size_t i, std::size_t j, const Eigen::Vector2d& t_i_j,
+                                        const Eigen::Matrix2d& information) {
+  Matrix6d info = Matrix6d::Identity() * 1e-6;  // z and rotation free (the graph wants positive definite)
+  info.topLeftCorner<2, 2>() = information;
+  opt_.addFactor(std::make_shared<backend::RelativePoseFactor3>(poseKey(i), poseKey(j),
+                                                                Eigen::Vector3d(t_i_j.x(), t_i_j.y(), 0.0),
+                                                                Eigen::Quaterniond::Identity(), info,
+                                                                backend::FactorRole::Odometry));
+  ++counts_.wheel;
   final_.reset();
 }
 

@@ -10,6 +10,7 @@
 #include "slamnav/odometry3d/Deskew.h"
 #include "slamnav/odometry3d/Preprocess3D.h"
 #include "slamnav/odometry3d/Target3D.h"
+#include "slamnav/odometry3d/VoxelFilter.h"
 #include "slamnav/slam3d/EdgeInformation.h"
 #include "slamnav/slam3d/GnssAlignment.h"
 
@@ -57,7 +58,8 @@ Lio3D::Lio3D(const Lio3DConfig& cfg)
       loop_matcher_(odometry3d::makeRegistration3D(cfg.loop_matcher)),
       selector_(cfg.keyframes),
       graph_(std::make_unique<KeyframeGraph3D>(graphParams(cfg))),
-      imu_(cfg.imu.max_sample_gap_s, cfg.lio.imu_tolerance_s) {}
+      imu_(cfg.imu.max_sample_gap_s, cfg.lio.imu_tolerance_s),
+      wheel_(cfg.wheel.max_gap_s) {}
 
 Lio3D::~Lio3D() = default;
 
@@ -85,6 +87,12 @@ void Lio3D::addGnss(double stamp_s, const Eigen::Vector3d& enu, const Eigen::Vec
   fixes_.push_back({stamp_s, enu, sigma_m});
   while (fixes_.size() > 2 && fixes_[1].stamp_s < stamp_s - 5.0) fixes_.pop_front();
   processGnss();
+}
+
+void Lio3D::addWheelOdometry(double stamp_s, const common::Pose2& odometry) {
+  if (!cfg_.lio.use_wheel_odometry) return;
+  ++stats_.wheel_readings;
+  if (auto problem = wheel_.add(stamp_s, odometry)) warn(*problem);
 }
 
 void Lio3D::initialize(double stamp_s) {
@@ -131,9 +139,14 @@ odometry3d::SweepMotion Lio3D::sweepMotion(const Cloud3& c) {
   return odometry3d::SweepMotion::constantVelocity(v_base, w_base_);
 }
 
-Matrix6d Lio3D::odometryInformation(const Matrix6d& info) const {
-  return edgeInformation(info, cfg_.lio.odometry_information_scale, cfg_.lio.odometry_sigma_translation_m,
-                         cfg_.lio.odometry_sigma_rotation_rad);
+Matrix6d Lio3D::odometryInformation(const Matrix6d& info, const Eigen::Matrix3d& R_prev_this) const {
+  Matrix6d out = edgeInformation(info, cfg_.lio.odometry_information_scale, cfg_.lio.odometry_sigma_translation_m,
+                                 cfg_.lio.odometry_sigma_rotation_rad);
+  // What the front end kept at its prediction was not measured: free along it (the IMU and wheel
+  // factors carry it), not pinned by the sigma floor.
+  out = replaceDegenerateDirections(out, edge_degenerate_basis_, edge_degenerate_dims_, edge_rms_radius_m_,
+                                    cfg_.lio.degenerate_sigma_m);
+  return informationInEdgeFrame(out, R_prev_this);
 }
 
 void Lio3D::addSweep(const Cloud3& sweep) {
@@ -167,14 +180,28 @@ SweepResult Lio3D::processSweep(const Cloud3& sweep) {
                         (!imu_.empty() && stamp - imu_.firstStamp() >= cfg_.lio.init_static_s)))
     initialize(stamp);
 
-  // Deskew (IMU rotation + velocity, or constant velocity).
+  // Deskew (IMU rotation + velocity, or constant velocity) to the reference time t_ref: the
+  // sweep's middle (or its start); the pipeline's poses stay at the sweep stamp (its start):
+  // T(stamp) = T(stamp + t_ref) * motion(t_ref)^-1.
   Cloud3 deskewed = sweep;
-  if (sweep.hasTime() && prev_stamp_s_) deskewed = odometry3d::deskew(sweep, sweepMotion(sweep));
+  double t_ref = 0.0;
+  Eigen::Isometry3d M_ref = Eigen::Isometry3d::Identity();  // T_stamp_base(t_ref)
+  if (sweep.hasTime() && prev_stamp_s_) {
+    const odometry3d::SweepMotion motion = sweepMotion(sweep);
+    if (cfg_.lio.register_at == "mid") {
+      t_ref = odometry3d::sweepMidTime(sweep);
+      M_ref = motion.at(t_ref);
+      deskewed = odometry3d::deskew(sweep, motion, t_ref);
+    } else {
+      deskewed = odometry3d::deskew(sweep, motion);
+    }
+  }
   Cloud3 cloud = odometry3d::preprocess(deskewed, cfg_.preprocess);
-  cloud.stamp_s = stamp;
+  cloud.stamp_s = stamp + t_ref;
 
-  // Prediction: constant velocity, with the rotation from the gyro when it covers the interval.
-  Eigen::Isometry3d pred = odo_.predictConstantVelocity(stamp);
+  // Prediction: constant velocity, the rotation from the gyro and the translation from the wheels
+  // when they cover the interval.
+  Eigen::Isometry3d pred = odo_.predictConstantVelocity(stamp + t_ref) * M_ref.inverse();
   Matrix6d prior = Matrix6d::Zero();
   if (prev_stamp_s_ && cfg_.lio.use_imu && imu_.covers(*prev_stamp_s_, stamp)) {
     const double dt = stamp - *prev_stamp_s_;
@@ -186,14 +213,43 @@ SweepResult Lio3D::processSweep(const Cloud3& sweep) {
       prior.bottomRightCorner<3, 3>() = Eigen::Matrix3d::Identity() * (cfg_.lio.prior_rotation_scale / s2);
     ++stats_.imu_predicted;
   }
-  const odometry3d::Registration3DResult r = odo_.update(cloud, pred, prior);
+  if (prev_stamp_s_ && cfg_.lio.use_wheel_odometry && cfg_.wheel.prediction) {
+    if (const auto inc = wheel_.increment(*prev_stamp_s_, stamp)) {
+      pred.translation() = prev_T_odom_base_ * Eigen::Vector3d(inc->x, inc->y, 0.0);
+      ++stats_.wheel_predicted;
+    }
+  }
+  const odometry3d::Registration3DResult r = odo_.update(cloud, pred * M_ref, prior);
   const bool first = !prev_stamp_s_;
   const bool registered = r.converged || first;
   if (!registered) ++stats_.registration_failures;
   ++stats_.terminations[r.termination];
   if (r.degenerate) ++stats_.degenerate;
-  const Eigen::Isometry3d T = r.T_target_source;
+  const Eigen::Isometry3d T = r.T_target_source * M_ref.inverse();
   if (registered && !first) last_information_ = r.information;
+  SweepDegeneracy deg;
+  deg.stamp_s = stamp;
+  deg.registered = registered;
+  deg.dims = r.degenerate_dims;
+  const double rms_radius =
+      cloud.empty() ? 1.0 : std::sqrt(double(cloud.xyz.colwise().squaredNorm().sum()) / double(cloud.size()));
+  if (!first) {
+    Eigen::Matrix<double, 6, 1> sc;
+    sc << 1, 1, 1, Eigen::Vector3d::Constant(std::max(rms_radius, 1e-3));  // information in scaled coordinates
+    const Eigen::SelfAdjointEigenSolver<Matrix6d> es(Matrix6d(sc.asDiagonal().inverse() * r.information *
+                                                              sc.asDiagonal().inverse()));
+    if (es.info() == Eigen::Success && es.eigenvalues()(5) > 0) {
+      deg.eigen_ratio = es.eigenvalues()(0) / es.eigenvalues()(5);
+      deg.weakest = es.eigenvectors().col(0);
+    }
+  }
+  if (r.degenerate_dims > 0) deg.weakest = r.degenerate_basis.col(0);
+  degeneracy_.push_back(deg);
+  if (registered && !first && r.degenerate_dims > edge_degenerate_dims_) {
+    edge_degenerate_dims_ = r.degenerate_dims;
+    edge_degenerate_basis_ = r.degenerate_basis;
+    edge_rms_radius_m_ = rms_radius;
+  }
 
   // Velocity over a window of sweeps: a per-sweep difference carries the registration jitter into
   // the next deskew, which feeds it back (an oscillation that grows).
@@ -218,7 +274,7 @@ SweepResult Lio3D::processSweep(const Cloud3& sweep) {
     out.T_map_base = T;
   } else {
     if (selector_.decide(stamp, T, v_odom_.norm())) {
-      addKeyframe(cloud, T, stamp);
+      addKeyframe(t_ref != 0.0 ? odometry3d::transformCloud(cloud, M_ref) : cloud, T, stamp);
       out.keyframe = true;
     }
     const std::size_t kf = kf_T_odom_.size() - 1;
@@ -238,6 +294,7 @@ SweepResult Lio3D::processSweep(const Cloud3& sweep) {
   ++stats_.sweep_ms_histogram[std::min<std::size_t>(stats_.sweep_ms_histogram.size() - 1,
                                                      std::size_t(out.cpu_seconds * 2000.0))];
   imu_.dropBefore(stamp - 2.0 * std::max(1.0, cfg_.keyframes.max_interval_s));
+  wheel_.dropBefore(stamp - 2.0 * std::max(1.0, cfg_.keyframes.max_interval_s));
   return out;
 }
 
@@ -256,14 +313,35 @@ void Lio3D::addKeyframe(const Cloud3& cloud, const Eigen::Isometry3d& T_odom_bas
     v_map = prev_map.linear() * kf_T_odom_[k - 1].linear().transpose() * (v_odom_ + v_lever_odom);
     // Odometry edge information: the registration's, clamped (it sizes a scan-to-map match, not the
     // drift between keyframes, so a cap keeps the graph from trusting it absolutely).
-    info = odometryInformation(last_information_);
+    info = odometryInformation(last_information_, rel.linear());
     const double t_prev = graph_->stamp(k - 1);
     if (graph_->size() > 0 && cfg_.lio.use_imu && cfg_.lio.imu_factors && imu_.covers(t_prev, stamp_s))
       pre = imu_.preintegrate(t_prev, stamp_s, cfg_.imu_noise, graph_->bias(k - 1));
   }
   graph_->addKeyframe(stamp_s, guess, rel, info, pre, v_map, bias_);
+  if (k > 0) {
+    const bool degenerate = edge_degenerate_dims_ > 0;
+    if (degenerate) ++stats_.degenerate_edges;
+    const std::string& mode = cfg_.wheel.factors;
+    if (cfg_.lio.use_wheel_odometry && (mode == "always" || (mode == "degenerate" && degenerate))) {
+      if (const auto inc = wheel_.increment(graph_->stamp(k - 1), stamp_s)) {
+        const double d = std::hypot(inc->x, inc->y);
+        const double sx = std::max(cfg_.wheel.sigma_min_m, cfg_.wheel.sigma_distance_fraction * d);
+        const double sy = std::max(cfg_.wheel.sigma_min_m, cfg_.wheel.sigma_lateral_fraction * d);
+        graph_->addPlanarOdometry(k - 1, k, Eigen::Vector2d(inc->x, inc->y),
+                                  Eigen::Vector2d(1.0 / (sx * sx), 1.0 / (sy * sy)).asDiagonal());
+        ++stats_.wheel_factors;
+      }
+    }
+  }
+  edge_degenerate_dims_ = 0;
   kf_T_odom_.push_back(T_odom_base);
-  kf_clouds_.push_back(cloud);
+  // Compact: xyz only (the loop verification and the maps need nothing else), optionally thinner.
+  Cloud3 kept;
+  kept.stamp_s = cloud.stamp_s;
+  kept.xyz = cfg_.lio.keyframe_voxel_m > 0 ? odometry3d::voxelDownsample(cloud, cfg_.lio.keyframe_voxel_m).xyz : cloud.xyz;
+  stats_.keyframe_cloud_points += kept.size();
+  kf_clouds_.push_back(std::move(kept));
   ++stats_.keyframes;
   if (cfg_.lio.use_gnss) gnss_pending_.push_back(k);
   processGnss();

@@ -18,6 +18,7 @@ Lio3DConfig loadLio3DConfig(config::Loader& loader) {
   loop_defaults.max_correction_m = 10.0;
   loop_defaults.max_correction_deg = 30.0;
   c.loop_matcher = loader.load<odometry3d::Matcher3DParams>("loop_matcher3d", loop_defaults);
+  c.wheel = loader.load<Wheel3DParams>("wheel3d");
   c.keyframes = loader.load<Keyframe3DParams>("keyframes3d");
   c.gnss = loader.load<Gnss3DParams>("gnss3d");
   c.loop = loader.load<Loop3DParams>("loop3d");

@@ -113,6 +113,20 @@ void writeLoops(const std::string& path, const std::vector<LoopRecord>& loops) {
   });
 }
 
+/// Per sweep: the registration's degenerate directions (count and the weakest one, scaled tangent).
+void writeDegeneracy(const std::string& path, const std::vector<SweepDegeneracy>& sweeps) {
+  common::writeFileAtomically(path, [&](std::ostream& o) {
+    o << "stamp_s,registered,degenerate_dims,eigen_ratio,weakest_tx,weakest_ty,weakest_tz,weakest_rx_scaled,weakest_ry_scaled,"
+         "weakest_rz_scaled\n";
+    char buf[256];
+    for (const auto& d : sweeps) {
+      std::snprintf(buf, sizeof buf, "%.6f,%d,%d,%.3e,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f\n", d.stamp_s,
+                    d.registered ? 1 : 0, d.dims, d.eigen_ratio, d.weakest(0), d.weakest(1), d.weakest(2), d.weakest(3), d.weakest(4), d.weakest(5));
+      o << buf;
+    }
+  });
+}
+
 }  // namespace
 
 void writeLio3DOutputs(const std::string& dir, const Lio3D& lio, double map_voxel_m) {
@@ -128,6 +142,7 @@ void writeLio3DOutputs(const std::string& dir, const Lio3D& lio, double map_voxe
   writeScene3D(dir + "/scene.3Dscene", points, traj);
   writeSimpleMap3D(dir + "/map.simplemap", lio);
   writeLoops(dir + "/loop_closures.csv", lio.loops());
+  writeDegeneracy(dir + "/degeneracy.csv", lio.degeneracy());
 }
 
 }  // namespace slamnav::slam3d

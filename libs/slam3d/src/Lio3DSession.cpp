@@ -42,7 +42,8 @@ Lio3DSession::Lio3DSession(const Lio3DConfig& cfg, const io::IngestParams&, std:
       lio_(cfg),
       cloud_label_(cfg.lio.cloud_label),
       imu_label_(cfg.lio.imu_label),
-      gnss_label_(cfg.lio.gnss_label) {}
+      gnss_label_(cfg.lio.gnss_label),
+      wheel_label_(cfg.lio.wheel_label) {}
 
 bool Lio3DSession::accept(const io::Measurement& m, std::string& label) {
   if (label.empty()) label = m.label;
@@ -77,6 +78,10 @@ void Lio3DSession::add(const io::Measurement& m) {
     const double sh = cfg_.gnss.sigma_horizontal_m * scale;
     const double sv = cfg_.gnss.sigma_vertical_m * scale * (fix->has_altitude ? 1.0 : 1000.0);
     lio_.addGnss(m.stamp_s, enu_.toEnu(*fix), Eigen::Vector3d(sh, sh, sv), m.T_base_sensor.translation());
+    return;
+  }
+  if (m.kind == SensorKind::WheelOdometry && m.odometry && accept(m, wheel_label_)) {
+    lio_.addWheelOdometry(m.stamp_s, *m.odometry);
     return;
   }
   if (m.kind != SensorKind::Cloud3D || !accept(m, cloud_label_)) return;
@@ -124,12 +129,20 @@ common::Json Lio3DSession::report(const slam::RunInfo& info) const {
   j["cloud_label"] = cloud_label_;
   j["imu_label"] = imu_label_;
   j["gnss_label"] = gnss_label_;
+  j["wheel_label"] = wheel_label_;
   j["sweeps"] = s.sweeps;
   j["empty_sweeps"] = empty_sweeps_;
   j["sweeps_timed_by_azimuth"] = sweeps_timed_by_azimuth_;
   j["keyframes"] = s.keyframes;
   j["registration_failures"] = s.registration_failures;
   j["degenerate_sweeps"] = s.degenerate;
+  j["degenerate_edges"] = s.degenerate_edges;
+  j["register_at"] = cfg_.lio.register_at;
+  j["wheel_readings"] = s.wheel_readings;
+  j["wheel_predicted_sweeps"] = s.wheel_predicted;
+  j["wheel_factors"] = s.wheel_factors;
+  j["keyframe_cloud_points"] = s.keyframe_cloud_points;
+  j["keyframe_cloud_mib"] = double(s.keyframe_cloud_points) * 3.0 * sizeof(float) / (1024.0 * 1024.0);
   common::Json term = common::Json::object();
   for (const auto& [name, n] : s.terminations) term[name] = n;
   j["registration_terminations"] = term;

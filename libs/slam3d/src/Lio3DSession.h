@@ -32,7 +32,7 @@ class Lio3DSession : public slam::MapSession {
   std::string out_dir_;
   Lio3D lio_;
   io::LocalEnuFrame enu_;
-  std::string cloud_label_, imu_label_, gnss_label_;
+  std::string cloud_label_, imu_label_, gnss_label_, wheel_label_;
   std::size_t empty_sweeps_ = 0, imu_without_data_ = 0, gnss_without_fix_ = 0, sweeps_timed_by_azimuth_ = 0;
   std::size_t imu_samples_ = 0;
   double first_imu_s_ = 0, last_imu_s_ = 0, first_sweep_s_ = 0, last_sweep_s_ = 0;

@@ -12,11 +12,28 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace slamnav::slam3d {
 
 Eigen::Matrix<double, 6, 6> edgeInformation(const Eigen::Matrix<double, 6, 6>& hessian, double scale,
                                             double sigma_translation_m, double sigma_rotation_rad,
                                             double min_information = 1.0);
+
+/// The information with its degenerate directions replaced: along each of the first `dims`
+/// columns of `basis` (orthonormal, in the registration's scaled tangent: translation in metres,
+/// rotation times `rms_radius_m`, Registration3DResult::degenerate_basis) the result has the
+/// information 1 / sigma_m^2 and no coupling to the other directions; across them it is the
+/// input's (projected). A front end that kept its prediction along a direction measured
+/// nothing there: the sigma floor's confidence would pin the graph to the prediction.
+Eigen::Matrix<double, 6, 6> replaceDegenerateDirections(const Eigen::Matrix<double, 6, 6>& information,
+                                                        const Eigen::Matrix<double, 6, 6>& basis, int dims,
+                                                        double rms_radius_m, double sigma_m);
+
+/// Information of a right perturbation of pose b (base frame at b, (translation, rotation))
+/// expressed in the residual of a relative-pose edge a -> b (translation in frame a, rotation
+/// in b): the translation block is rotated by R_a_b.
+Eigen::Matrix<double, 6, 6> informationInEdgeFrame(const Eigen::Matrix<double, 6, 6>& information_b,
+                                                   const Eigen::Matrix3d& R_a_b);
 
 }  // namespace slamnav::slam3d

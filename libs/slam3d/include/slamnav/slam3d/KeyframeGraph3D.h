@@ -30,10 +30,14 @@ struct KeyframeGraph3DParams {
   double first_velocity_sigma_mps = 0.1;   ///< static start
   double gyro_bias_sigma_radps = 1e-3;     ///< prior on the first bias (around the static estimate)
   double accel_bias_sigma_mps2 = 0.1;
+  /// With IMU factors the first pose is not fixed: a prior holds its translation and yaw (the
+  /// gauge) and leaves roll / pitch (the static initialisation's gravity direction, tilted by the
+  /// accelerometer bias it cannot separate) this loose, for gravity and the bias to settle.
+  double first_tilt_sigma_rad = 0.02;
 };
 
 struct GraphCounts {
-  std::size_t keyframes = 0, odometry = 0, imu = 0, gnss = 0, loops = 0;
+  std::size_t keyframes = 0, odometry = 0, imu = 0, gnss = 0, loops = 0, wheel = 0;
 };
 
 class KeyframeGraph3D {
@@ -54,6 +58,10 @@ class KeyframeGraph3D {
                const Eigen::Vector3d& lever_base, std::shared_ptr<const backend::RobustKernel> kernel);
   void addLoop(std::size_t i, std::size_t j, const Eigen::Isometry3d& T_i_j, const Matrix6d& information,
                std::shared_ptr<const backend::RobustKernel> kernel);
+  /// Wheel odometry between keyframes i and j: the planar translation t_i_j (x forward, y left in
+  /// the base frame at i) with its 2x2 information; z and the rotation are left free.
+  void addPlanarOdometry(std::size_t i, std::size_t j, const Eigen::Vector2d& t_i_j,
+                         const Eigen::Matrix2d& information);
 
   /// Where the IMU sits in the base frame (its samples rotated into base axes); used by the IMU
   /// factors added after this call (velocity variables are the IMU point's velocity).

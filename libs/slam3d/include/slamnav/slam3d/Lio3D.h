@@ -26,12 +26,15 @@
 #include "slamnav/slam3d/KeyframeGraph3D.h"
 #include "slamnav/slam3d/KeyframeSelector3D.h"
 #include "slamnav/slam3d/Lio3DConfig.h"
+#include "slamnav/slam3d/WheelOdometryBuffer.h"
 
 namespace slamnav::slam3d {
 
 struct Lio3DStats {
   std::size_t sweeps = 0, keyframes = 0, registration_failures = 0, degenerate = 0;
   std::size_t imu_deskewed = 0, imu_predicted = 0, imu_fallback = 0;  ///< sweeps with/without IMU coverage
+  std::size_t wheel_readings = 0, wheel_predicted = 0, wheel_factors = 0, degenerate_edges = 0;
+  std::size_t keyframe_cloud_points = 0;  ///< kept for loops and maps (xyz floats)
   std::size_t gnss_fixes = 0, gnss_factors = 0, gnss_gated = 0;
   bool gnss_aligned = false;
   std::size_t loop_candidates = 0, loops_accepted = 0, loops_rejected = 0;
@@ -57,6 +60,17 @@ struct SweepResult {
   double cpu_seconds = 0;  ///< CPU of this thread
 };
 
+/// The registration's degeneracy of one sweep (Registration3DResult): how many directions were
+/// unconstrained, the eigenvalue ratio and the weakest direction (scaled tangent: translation m,
+/// rotation x RMS radius; the registration's basis when degenerate, else the smallest eigenvector).
+struct SweepDegeneracy {
+  double stamp_s = 0;
+  bool registered = false;
+  int dims = 0;
+  double eigen_ratio = 0;  ///< smallest / largest eigenvalue of the scaled registration information
+  Eigen::Matrix<double, 6, 1> weakest = Eigen::Matrix<double, 6, 1>::Zero();
+};
+
 struct LoopRecord {
   std::size_t query = 0, candidate = 0;
   double distance_m = 0, fitness_m = 0, overlap = 0, correction_m = 0;
@@ -79,6 +93,8 @@ class Lio3D {
   /// A sweep in the base frame; time_s relative to stamp_s (empty: no deskew). It is processed
   /// once the IMU has covered it (or the next sweep came, or at finish()).
   void addSweep(const odometry3d::Cloud3& sweep_in_base);
+  /// A wheel odometry reading: the planar pose of the base in the odometry's frame.
+  void addWheelOdometry(double stamp_s, const common::Pose2& odometry);
   void finish();
 
   struct TrajectoryPose {
@@ -93,6 +109,8 @@ class Lio3D {
   const KeyframeGraph3D& graph() const { return *graph_; }
   const Lio3DStats& stats() const { return stats_; }
   const std::vector<LoopRecord>& loops() const { return loop_records_; }
+  /// One entry per processed sweep.
+  const std::vector<SweepDegeneracy>& degeneracy() const { return degeneracy_; }
   /// Points in the front end's local map now.
   std::size_t localMapPoints() const { return odo_.localMapSize(); }
 
@@ -101,7 +119,7 @@ class Lio3D {
   void drain(bool all);
   SweepResult processSweep(const odometry3d::Cloud3& sweep);
   odometry3d::SweepMotion sweepMotion(const odometry3d::Cloud3& c);
-  Matrix6d odometryInformation(const Matrix6d& info) const;
+  Matrix6d odometryInformation(const Matrix6d& info, const Eigen::Matrix3d& R_prev_this) const;
   void addKeyframe(const odometry3d::Cloud3& cloud, const Eigen::Isometry3d& T_odom_base, double stamp_s);
   void processGnss();
   void searchLoop(std::size_t k);
@@ -123,6 +141,12 @@ class Lio3D {
   Eigen::Vector3d w_base_ = Eigen::Vector3d::Zero();  ///< angular rate in base
   std::deque<std::pair<double, Eigen::Isometry3d>> history_;  ///< recent (stamp, T_odom_base) for the velocity
   Matrix6d last_information_ = Matrix6d::Identity() * 1e4;  ///< of the last registered sweep
+  // The most degenerate registration since the last keyframe (its edge gets those directions free).
+  int edge_degenerate_dims_ = 0;
+  Matrix6d edge_degenerate_basis_ = Matrix6d::Zero();
+  double edge_rms_radius_m_ = 1.0;
+  std::vector<SweepDegeneracy> degeneracy_;
+  WheelOdometryBuffer wheel_;
   // Keyframes
   std::vector<odometry3d::Cloud3> kf_clouds_;
   std::vector<Eigen::Isometry3d> kf_T_odom_;

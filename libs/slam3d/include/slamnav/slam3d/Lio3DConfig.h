@@ -20,6 +20,7 @@ struct Lio3DConfig {
   odometry3d::Preprocess3DParams preprocess;    ///< [preprocess3d]
   odometry3d::LidarOdometry3DParams odometry;   ///< [odometry3d] + [matcher3d] + [local_map3d]
   odometry3d::Matcher3DParams loop_matcher;     ///< [loop_matcher3d] verification against keyframe submaps
+  Wheel3DParams wheel;                          ///< [wheel3d]
   Keyframe3DParams keyframes;                   ///< [keyframes3d]
   Gnss3DParams gnss;                            ///< [gnss3d]
   Loop3DParams loop;                            ///< [loop3d]

@@ -1,5 +1,5 @@
 // INI sections of the 3D lidar-inertial pipeline that belong to slam3d itself:
-// [lio3d] (sensors and what to use), [keyframes3d], [gnss3d], [loop3d].
+// [lio3d] (sensors and what to use), [wheel3d], [keyframes3d], [gnss3d], [loop3d].
 // The front end's sections ([preprocess3d], [odometry3d], [matcher3d],
 // [local_map3d]) and the IMU's ([imu], [imu_noise], [imu_static]) are loaded
 // beside them by loadLio3DConfig.
@@ -15,9 +15,11 @@ struct Lio3DParams {
   std::string cloud_label;  ///< "" = the first 3D cloud label of the log
   std::string imu_label;    ///< "" = the first IMU label
   std::string gnss_label;   ///< "" = the first GNSS label
+  std::string wheel_label;  ///< "" = the first wheel odometry label
   bool use_imu = true;      ///< deskew + prediction + IMU factors (false: constant velocity)
   bool imu_factors = true;  ///< preintegration factors between keyframes (velocity and bias variables)
   bool use_gnss = true;
+  bool use_wheel_odometry = true;  ///< prediction along the lidar's degenerate directions + [wheel3d] factors
   bool loop_closure = true;
   double sweep_period_s = 0.1;  ///< sweep duration when points carry no time (azimuth model)
   double imu_tolerance_s = 0.05;  ///< seed 000 §2.1: the IMU must cover the sweep stamp within this
@@ -28,6 +30,14 @@ struct Lio3DParams {
   double odometry_information_scale = 1.0;   ///< scale of the registration Hessian on odometry edges
   double odometry_sigma_translation_m = 0.01;  ///< per-edge translation std added to the Hessian's
   double odometry_sigma_rotation_rad = 0.001;  ///< per-edge rotation std added to the Hessian's
+  /// Along the registration's degenerate directions (a corridor's axis) the front end kept the
+  /// prediction: the odometry edge gets this std there instead of the Hessian + floor (scaled
+  /// tangent: metres, rotation at the sweep's RMS radius), so the IMU / wheel odometry carry them.
+  double degenerate_sigma_m = 1.0;
+  /// Register each sweep deskewed to its middle (odometry3d README "Deskew convention") or to its start.
+  std::string register_at = "mid";
+  /// Keyframe clouds kept for loops and maps: xyz only, voxel-downsampled to this (0 = as preprocessed).
+  double keyframe_voxel_m = 0.0;
   double init_static_s = 1.0;   ///< IMU samples from the start used for static initialisation
   double map_voxel_m = 0.3;     ///< voxel of the written map.ply / map.pcd
 
@@ -36,9 +46,12 @@ struct Lio3DParams {
     v.field("cloud_label", cloud_label, "sensor label of the sweeps (empty: first 3D cloud label)");
     v.field("imu_label", imu_label, "sensor label of the IMU (empty: first IMU label)");
     v.field("gnss_label", gnss_label, "sensor label of the GNSS receiver (empty: first GNSS label)");
+    v.field("wheel_label", wheel_label, "sensor label of the wheel odometry (empty: first odometry label)");
     v.field("use_imu", use_imu, "deskew and predict with the IMU (false: constant velocity)");
     v.field("imu_factors", imu_factors, "IMU preintegration factors between keyframes");
     v.field("use_gnss", use_gnss, "GNSS position factors");
+    v.field("use_wheel_odometry", use_wheel_odometry,
+            "wheel odometry: prediction and [wheel3d] factors (when the log has it)");
     v.field("loop_closure", loop_closure, "search and add loop closures");
     v.field("sweep_period_s", sweep_period_s, "sweep duration for azimuth-timed points", config::positive());
     v.field("imu_tolerance_s", imu_tolerance_s, "IMU coverage needed around a sweep (seed: 50 ms)",
@@ -51,8 +64,44 @@ struct Lio3DParams {
             "std of an odometry edge's translation (per axis) on top of the registration's", config::positive());
     v.field("odometry_sigma_rotation_rad", odometry_sigma_rotation_rad,
             "std of an odometry edge's rotation (per axis) on top of the registration's", config::positive());
+    v.field("degenerate_sigma_m", degenerate_sigma_m,
+            "std of an odometry edge along the registration's degenerate directions (m; rotation at the RMS radius)",
+            config::positive());
+    v.field("register_at", register_at, "deskew and register each sweep at its middle or its start",
+            config::Choices{{"mid", "start"}});
+    v.field("keyframe_voxel_m", keyframe_voxel_m,
+            "voxel of the kept keyframe clouds (xyz only; 0 = as preprocessed)", config::nonNegative());
     v.field("init_static_s", init_static_s, "IMU window for static initialisation", config::positive());
     v.field("map_voxel_m", map_voxel_m, "voxel of the written point map", config::positive());
+  }
+  void validate() const {}
+};
+
+/// [wheel3d]: how the wheel odometry (planar x, y, yaw of the base) enters when [lio3d]
+/// use_wheel_odometry is on and the log has it.
+struct Wheel3DParams {
+  /// Translation of each sweep's prediction from the wheels (rotation from the gyro / constant
+  /// velocity): along a degenerate direction the front end keeps the prediction.
+  bool prediction = true;
+  /// Planar translation factors between keyframes: never, only on edges whose lidar registration
+  /// was degenerate, or on every edge (the wheels' scale error then biases the whole map).
+  std::string factors = "degenerate";
+  double sigma_distance_fraction = 0.02;  ///< forward std per metre travelled
+  double sigma_lateral_fraction = 0.02;   ///< sideways std per metre travelled
+  double sigma_min_m = 0.005;             ///< per-edge std floor
+  double max_gap_s = 0.2;                 ///< longer gaps between readings: no increment across them
+
+  template <class V>
+  void visit(V& v) {
+    v.field("prediction", prediction, "translation of the sweep prediction from the wheels");
+    v.field("factors", factors, "planar wheel factors between keyframes",
+            config::Choices{{"off", "degenerate", "always"}});
+    v.field("sigma_distance_fraction", sigma_distance_fraction, "forward std per metre travelled",
+            config::positive());
+    v.field("sigma_lateral_fraction", sigma_lateral_fraction, "sideways std per metre travelled",
+            config::positive());
+    v.field("sigma_min_m", sigma_min_m, "per-edge std floor", config::positive());
+    v.field("max_gap_s", max_gap_s, "no increment across a longer gap between readings", config::positive());
   }
   void validate() const {}
 };
