@@ -21,6 +21,8 @@ class Args {
   Args parse(const std::set<std::string>& options, const std::set<std::string>& flags) const;
 
   const std::string& command() const { return command_; }
+  /// The arguments after the command name, as given.
+  const std::vector<std::string>& raw() const { return argv_; }
   const std::vector<std::string>& positional() const { return positional_; }
   /// The positional at `i`, or a UsageError naming `what`.
   const std::string& positional(std::size_t i, const std::string& what) const;

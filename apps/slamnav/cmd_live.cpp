@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "Command.h"
+#include "DriverCommands.h"
 #include "slamnav/common/AtomicFile.h"
 #include "slamnav/common/StopRequest.h"
 #include "slamnav/config/Loader.h"
@@ -66,11 +67,6 @@ int runLiveCommand(const Args& raw) {
 
 }  // namespace
 
-SLAMNAV_COMMAND("live",
-                "SLAM live from MRPT sensor drivers (or a log through the replay sensor), recording as it goes; "
-                "or localization and navigation on a prior map",
-                "live --config ini/live-X.ini --out DIR [--duration-s S] [--map MAP [--initial-pose x,y,yaw_deg] "
-                "[--goal x,y[,yaw_deg]]... [--goals FILE]] | --config ini/live-X.ini --dry-run [--out DIR]",
-                runLiveCommand);
+SLAMNAV_COMMAND("live", kLiveSummary, kLiveUsage, runLiveCommand);
 
 }  // namespace slamnav::app

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "Command.h"
+#include "DriverCommands.h"
 #include "slamnav/common/AtomicFile.h"
 #include "slamnav/common/Error.h"
 #include "slamnav/common/StopRequest.h"
@@ -39,7 +40,6 @@ int runSimulate(const Args& raw) {
 
 }  // namespace
 
-SLAMNAV_COMMAND("simulate", "simulate a 3D scenario into a rawlog (VLP-16, IMU, GPS, odometry) with ground truth",
-                "simulate --scenario scenarios/3d-*.ini --out FILE.rawlog[.gz] [--gt FILE.tum]", runSimulate);
+SLAMNAV_COMMAND("simulate", kSimulateSummary, kSimulateUsage, runSimulate);
 
 }  // namespace slamnav::app

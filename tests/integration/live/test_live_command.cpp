@@ -182,19 +182,26 @@ TEST(LiveCommand, SigkillDuringLiveRecordingLeavesAReadableRecording) {
     execl(kExe.c_str(), kExe.c_str(), "live", "--config", ini.c_str(), "--out", out.c_str(), (char*)nullptr);
     _exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::seconds(4));
+  // Kill once the recording holds a few seconds of data (not after a fixed
+  // sleep: on a loaded machine start-up alone can take seconds).
+  const std::string recording = out + "/recording.rawlog";
+  for (int i = 0; i < 600; ++i) {
+    std::error_code ec;
+    if (fs::file_size(recording, ec) > 40000 && !ec) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
   kill(pid, SIGKILL);
   int status = 0;
   waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status));
-  io::MeasurementStream stream(out + "/recording.rawlog", io::IngestParams{});
+  io::MeasurementStream stream(recording, io::IngestParams{});
   std::size_t n = 0;
   try {
     while (stream.next()) ++n;
   } catch (const common::TruncatedInputError&) {
     // the record being written when killed: allowed, everything before it was delivered
   }
-  EXPECT_GT(n, 10u);  // ~4 s of SENA at real time
+  EXPECT_GT(n, 10u);  // 40 kB of SENA at real time
 }
 
 TEST(LiveCommand, EveryPresetPassesDryRun) {
