@@ -1,6 +1,7 @@
 // Benchmark of the 3D lidar-inertial pipeline on the simulated sequences:
 // `slamnav map --config ini/lio-3d.ini` with [lio3d] switched between lidar
-// only, + IMU, + IMU + loop closure and + IMU + GPS + loop closure, and the
+// only, + IMU, + IMU + wheel odometry, + loop closure, + GPS (and the
+// shipped configuration registering each sweep at its start), and the
 // peer, frame-to-frame PCL NDT / ICP odometry, on the same rawlogs in one run:
 // KITTI relative translational error (100..800 m segments), SE(3)-aligned
 // ATE, per-sweep time (mean, p95) and rate, ratios to the peer, memory over
@@ -8,7 +9,9 @@
 // `lio3d` section of docs/benchmarks.md.
 //
 //   bench_lio3d [--data DIR] [--sequences parking,corridor,campus,aggressive] [--peers ndt,icp]
-//               [--configs 0,1,2,3 (lidar only, + IMU, + IMU + loops, + IMU + GPS + loops)] [--no-write]
+//               [--configs 0,1,2,3,4,5 (lidar only, + IMU, + IMU + wheel, + IMU + wheel + loops,
+//                                      + IMU + wheel + GPS + loops, the same as 3 registered at the sweep start)]
+//               [--no-write]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -49,8 +52,8 @@ int run(const std::string& args) {
   const int rc = std::system((std::string(SLAMNAV_EXE) + " " + args + " > /dev/null 2>&1").c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
-/// ini/lio-3d.ini with [lio3d] use_imu / use_gnss / loop_closure set.
-std::string variant(bool imu, bool gnss, bool loop) {
+/// ini/lio-3d.ini with [lio3d] use_imu / use_gnss / loop_closure / use_wheel_odometry / register_at set.
+std::string variant(bool imu, bool gnss, bool loop, bool wheel, bool at_start) {
   std::istringstream in(read(std::string(SLAMNAV_SOURCE_DIR) + "/ini/lio-3d.ini"));
   std::ostringstream out;
   std::string line, section;
@@ -60,13 +63,17 @@ std::string variant(bool imu, bool gnss, bool loop) {
     if (section == "[lio3d]" && line.rfind("use_imu =", 0) == 0) line = std::string("use_imu = ") + b(imu);
     if (section == "[lio3d]" && line.rfind("use_gnss =", 0) == 0) line = std::string("use_gnss = ") + b(gnss);
     if (section == "[lio3d]" && line.rfind("loop_closure =", 0) == 0) line = std::string("loop_closure = ") + b(loop);
+    if (section == "[lio3d]" && line.rfind("use_wheel_odometry =", 0) == 0)
+      line = std::string("use_wheel_odometry = ") + b(wheel);
+    if (section == "[lio3d]" && line.rfind("register_at =", 0) == 0)
+      line = std::string("register_at = ") + (at_start ? "start" : "mid");
     out << line << "\n";
   }
   return out.str();
 }
 struct Config {
   const char* name;
-  bool imu, gnss, loop;
+  bool imu, gnss, loop, wheel = false, at_start = false;
 };
 struct Row {
   std::string seq, config;
@@ -124,15 +131,17 @@ int main(int argc, char** argv) {
     else if (a == "--no-write") write = false;
     else {
       std::cerr << "usage: bench_lio3d [--data DIR] [--sequences parking,corridor,campus,aggressive] [--peers ndt,icp] "
-                   "[--configs 0,1,2,3] [--no-write]\n";
+                   "[--configs 0,1,2,3,4,5] [--no-write]\n";
       return 2;
     }
   }
   fs::create_directories(data);
   const std::vector<Config> configs = {{"lidar only", false, false, false},
                                        {"+ IMU", true, false, false},
-                                       {"+ IMU + loops", true, false, true},
-                                       {"+ IMU + GPS + loops", true, true, true}};
+                                       {"+ IMU + wheel", true, false, false, true},
+                                       {"+ IMU + wheel + loops", true, false, true, true},
+                                       {"+ IMU + wheel + GPS + loops", true, true, true, true},
+                                       {"+ IMU + wheel + loops, sweep start", true, false, true, true, true}};
   std::vector<Row> rows;
   for (const auto& seq : sequences) {
     const std::string log = data + "/3d-" + seq + ".rawlog";
@@ -152,10 +161,10 @@ int main(int argc, char** argv) {
           std::find(only_configs.begin(), only_configs.end(), std::to_string(ci)) == only_configs.end())
         continue;
       const std::string out = data + "/out-" + seq + "-" + std::to_string(c.imu) + std::to_string(c.gnss) +
-                              std::to_string(c.loop);
+                              std::to_string(c.loop) + std::to_string(c.wheel) + std::to_string(c.at_start);
       fs::create_directories(out);
       const std::string ini = out + ".ini";
-      std::ofstream(ini) << variant(c.imu, c.gnss, c.loop);
+      std::ofstream(ini) << variant(c.imu, c.gnss, c.loop, c.wheel, c.at_start);
       std::cout << seq << " / " << c.name << " ..." << std::flush;
       const int rc = run("map --config " + ini + " --input " + log + " --out " + out);
       const std::string rep = read(out + "/report.json");
@@ -228,7 +237,9 @@ int main(int argc, char** argv) {
   section << "## 3D lidar-inertial SLAM (simulated sequences)\n\n"
           << "`slamnav map --config ini/lio-3d.ini` on the `slamnav simulate` sequences (VLP-16 packets 10 Hz with "
              "per-point time and motion during the sweep, IMU 200 Hz with bias random walk, GPS 5 Hz with outliers "
-             "on campus), [lio3d] use_imu / use_gnss / loop_closure switched per row, everything else as shipped; "
+             "on campus), wheel odometry 50 Hz (1 % scale error), [lio3d] use_imu / use_wheel_odometry / use_gnss / "
+             "loop_closure / register_at switched per row (the shipped ini/lio-3d.ini = + IMU + wheel + GPS + loops), "
+             "everything else as shipped; "
              "beside it in the same run the peer: frame-to-frame PCL 1.13 NDT (resolution 1 m) / ICP (1 m pairing) "
              "odometry on the same decoded, base-frame, preprocessed sweeps (no IMU, no deskew). "
              "KITTI t-err: the devkit's relative translational error over 100..800 m ground-truth segments (only "

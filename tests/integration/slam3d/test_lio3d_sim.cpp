@@ -5,6 +5,7 @@
 // of the log still writes everything read before the cut (exit code 1).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include <cstdlib>
@@ -64,8 +65,8 @@ TEST_F(Lio3DSim, MapsAShortRunWithinTheGroundTruthBound) {
   const eval::AteResult ate = eval::computeAte(est, gt, p);
   ASSERT_TRUE(ate.ok());
   std::printf("SE(3) ATE %.4f m, %.3f deg\n", ate.translation_m.rmse, ate.rotation_deg.rmse);
-  EXPECT_LT(ate.translation_m.rmse, 0.08);  // measured 0.042 m, 0.20 deg over ~30 m with a turn
-  EXPECT_LT(ate.rotation_deg.rmse, 0.5);
+  EXPECT_LT(ate.translation_m.rmse, 0.06);  // measured 0.031 m, 0.23 deg over ~30 m with a turn
+  EXPECT_LT(ate.rotation_deg.rmse, 0.4);
   // Without alignment too: the map frame is gravity-aligned and the GNSS factors tie it to ENU.
   p.alignment = eval::Alignment::None;
   EXPECT_LT(eval::computeAte(est, gt, p).translation_m.rmse, 0.3);
@@ -87,4 +88,42 @@ TEST_F(Lio3DSim, TruncatedLogKeepsWhatWasRead) {
   EXPECT_GT(est.size(), 10u);
   EXPECT_TRUE(fs::exists(out + "/map.pcd"));
   EXPECT_NE(read(out + "/report.json").find("\"complete\": false"), std::string::npos);
+}
+
+// The degenerate corridor (featureless walls along the driving axis): the lidar cannot observe
+// the motion along it, the front end keeps the wheel prediction there and the graph lets the
+// wheel / IMU factors carry it. Without that the estimate either stays put (the registration
+// sticks to the map: 0 m of 24) or runs away along the axis (IMU only: the full corridor's
+// 366 m ATE): both fail the bounds below.
+TEST(Lio3DCorridor, StaysWithinABoundAlongTheAxis) {
+  const std::string dir = tmp() + "/lio3d_corridor";
+  fs::create_directories(dir);
+  const std::string log = dir + "/corridor.rawlog";
+  ASSERT_EQ(run("simulate --scenario " + std::string(SLAMNAV_SOURCE_DIR) +
+                "/tests/integration/slam3d/short-corridor.ini --out " + log),
+            0);
+  const std::string out = dir + "/map";
+  ASSERT_EQ(run("map --config " + std::string(SLAMNAV_SOURCE_DIR) + "/ini/lio-3d.ini --input " + log + " --out " + out), 0);
+  const eval::Trajectory est = eval::readTum(out + "/trajectory.tum");
+  const eval::Trajectory gt = eval::readTum(log + ".gt.tum");
+  ASSERT_EQ(est.size(), gt.size());
+  ASSERT_GT(est.size(), 10u);
+  // Along the axis, no alignment: the map frame starts at the ground truth's origin, yaw 0 (+x).
+  const double gt_x = gt[gt.size() - 1].t_world_body.x() - gt[0].t_world_body.x();
+  const double est_x = est[est.size() - 1].t_world_body.x() - est[0].t_world_body.x();
+  std::printf("corridor: travelled %.3f m, estimated %.3f m\n", gt_x, est_x);
+  EXPECT_GT(gt_x, 20.0);
+  // Measured 23.40 of 24.00 m: the first metres of the ramp are lost while the front end does not
+  // flag the corridor yet (no wheel factor on those edges); the wheels' scale error is 1 %.
+  EXPECT_LT(std::abs(est_x - gt_x), 1.0);
+  eval::AteParams p;
+  p.alignment = eval::Alignment::Se3;
+  const eval::AteResult ate = eval::computeAte(est, gt, p);
+  ASSERT_TRUE(ate.ok());
+  std::printf("corridor SE(3) ATE %.4f m\n", ate.translation_m.rmse);
+  EXPECT_LT(ate.translation_m.rmse, 0.4);  // measured 0.25 m
+  const std::string report = read(out + "/report.json");
+  EXPECT_EQ(report.find("\"degenerate_sweeps\": 0,"), std::string::npos) << "the corridor is degenerate";
+  EXPECT_EQ(report.find("\"wheel_factors\": 0,"), std::string::npos) << report;
+  EXPECT_TRUE(fs::exists(out + "/degeneracy.csv"));
 }
