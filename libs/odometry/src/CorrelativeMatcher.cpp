@@ -34,7 +34,9 @@ RotatedScans rotate(const Points2& src, const LikelihoodGrid& grid, const common
     const common::Pose2 T(guess.x, guess.y, guess.yaw + k * step);
     std::vector<Eigen::Vector2i> c;
     c.reserve(src.size());
-    for (const auto& q : src) c.push_back(grid.cellOf(T * q));
+    const Eigen::Matrix2d R = T.rotation();
+    const Eigen::Vector2d t = T.translation();
+    for (const auto& q : src) c.push_back(grid.cellOf(R * q + t));
     out.yaw.push_back(guess.yaw + k * step);
     out.cells.push_back(std::move(c));
   }

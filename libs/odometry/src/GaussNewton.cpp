@@ -28,9 +28,10 @@ LinearSystem icpSystem(const Points2& source, const MatchTarget& target, const c
   const RobustKernel kernel{kernelFromString(p.kernel), kernel_scale_m};
   const Eigen::Matrix2d R = T.rotation();
   const Eigen::Matrix2d Rt = R.transpose();
+  const Eigen::Vector2d t = T.translation();
   LinearSystem sys;
   for (const auto& ps : source) {
-    const Eigen::Vector2d pw = T * ps;
+    const Eigen::Vector2d pw = R * ps + t;  // = T * ps, one sin/cos per call
     const auto nb = target.nearest(pw, max_dist_m);
     if (!nb) continue;
     const Eigen::Vector2d& q = target.points()[nb->index];

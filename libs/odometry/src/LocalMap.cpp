@@ -10,7 +10,9 @@ namespace slamnav::odometry {
 void LocalMap::insert(const Points2& points_base, const common::Pose2& T_odom_base) {
   Scan s{T_odom_base, {}, {}};
   s.points_odom.reserve(points_base.size());
-  for (const auto& p : points_base) s.points_odom.push_back(T_odom_base * p);
+  const Eigen::Matrix2d R = T_odom_base.rotation();
+  const Eigen::Vector2d t = T_odom_base.translation();
+  for (const auto& p : points_base) s.points_odom.push_back(R * p + t);
   s.normals_odom.assign(points_base.size(), Eigen::Vector2d::Constant(std::nan("")));  // computed in the merged map
   scans_.push_back(std::move(s));
   while (static_cast<int>(scans_.size()) > limits_.max_scans) scans_.pop_front();

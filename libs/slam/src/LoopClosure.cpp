@@ -25,7 +25,9 @@ Points2 buildSubmap(const std::vector<Points2>& kf_points, const std::vector<Pos
   Points2 out;
   for (std::size_t j = lo; j <= hi; ++j) {
     const Pose2 T_center_j = T_center_map * T_map_kf[j];
-    for (const auto& p : kf_points[j]) out.push_back(T_center_j * p);
+    const Eigen::Matrix2d R = T_center_j.rotation();
+    const Eigen::Vector2d t = T_center_j.translation();
+    for (const auto& p : kf_points[j]) out.push_back(R * p + t);
   }
   return odometry::voxelDownsample(out, voxel_m);
 }
