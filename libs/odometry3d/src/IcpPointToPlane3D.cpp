@@ -16,7 +16,8 @@ Registration3DResult IcpPointToPlane3D::align(const Cloud3& source, const Target
   const double kscale = p_.kernel_scale_m > 0 ? p_.kernel_scale_m : max_dist / 3.0;
   const double L = detail::rmsRadius(source.xyz);
   const detail::GnOutcome gn = detail::runGaussNewton(guess, p_, p_.max_iterations, L, opt, [&](const Eigen::Isometry3d& T) {
-    return detail::icpSystem(source.xyz, target, T, max_dist, p_.kernel, kscale, p_.point_to_point_weight);
+    return detail::icpSystem(source.xyz, target, T, max_dist, p_.kernel, kscale, p_.point_to_point_weight,
+                             p_.degeneracy_min_support > 0);
   });
   return detail::finish(source, target, guess, gn, p_);
 }

@@ -65,8 +65,11 @@ void Target3D::updateCell(Voxel& v) const {
   const Eigen::Matrix3d cov = (v.sum_outer - v.n * mean * mean.transpose()) / (v.n - 1);
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
   Eigen::Vector3d lambda = es.eigenvalues();
+  // A plane: thin across (smallest / middle <= planarity) and not a line (middle / largest >=
+  // planarity): the points of one ring or grid line in a voxel have no defined normal (any
+  // direction across the line would pass the first test and fake a constraint).
   if (planes && v.n >= params_.normal_min_neighbours && lambda(1) > 0 &&
-      lambda(0) <= params_.normal_max_planarity * lambda(1)) {
+      lambda(0) <= params_.normal_max_planarity * lambda(1) && lambda(1) >= params_.normal_max_planarity * lambda(2)) {
     v.plane_normal = es.eigenvectors().col(0).cast<float>();
     v.has_plane = true;
   }

@@ -30,6 +30,7 @@
 #include <mrpt/obs/CObservationVelodyneScan.h>
 #include <mrpt/obs/CRawlog.h>
 #include <set>
+#include <Eigen/Eigenvalues>
 
 using namespace slamnav;
 using namespace slamnav::odometry3d;
@@ -63,6 +64,7 @@ struct Outcome {
   bool ok = true;
   std::size_t map_size = 0;
   std::string why;  ///< termination when not ok
+  std::string detail;  ///< --trace
 };
 /// A contender: raw sweep (base frame, per-point times) in, pose out.
 using Step = std::function<Outcome(const Cloud3&)>;
@@ -78,6 +80,14 @@ struct Run {
   double ate_m = NAN, rte_pct = NAN, vs_ref_cm = NAN;
 };
 
+std::string fmt(double v, int prec) {
+  if (std::isnan(v)) return "–";
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(prec) << v;
+  return o.str();
+}
+bool g_trace = false;  ///< --trace: one line per sweep (error of the increment vs ground truth)
+
 Run runOne(const std::string& name, const Sequence3D& seq, Step step) {
   Run r;
   r.name = name;
@@ -86,6 +96,16 @@ Run runOne(const std::string& name, const Sequence3D& seq, Step step) {
     const double t0 = threadCpuSeconds();
     const Outcome o = step(c);
     r.ms.push_back(1000 * (threadCpuSeconds() - t0));
+    const std::size_t k = r.poses.size();
+    if (g_trace && k > 0 && seq.hasTruth()) {
+      const Eigen::Isometry3d dg = seq.T_world_base[k - 1].inverse() * seq.T_world_base[k];
+      const Eigen::Isometry3d de = r.poses[k - 1].inverse() * o.T_odom_base;
+      const Eigen::Isometry3d E = dg.inverse() * de;
+      std::cerr << "trace " << k << " " << fmt(r.ms.back(), 1) << " ms, gt " << fmt(100 * dg.translation().norm(), 0) << " cm "
+                << fmt(Eigen::AngleAxisd(dg.rotation()).angle() * 180 / M_PI, 2) << " deg, err "
+                << fmt(100 * E.translation().norm(), 1) << " cm (" << fmt(100 * E.translation().x(), 1) << " " << fmt(100 * E.translation().y(), 1) << " " << fmt(100 * E.translation().z(), 1) << ") " << fmt(Eigen::AngleAxisd(E.rotation()).angle() * 180 / M_PI, 3)
+                << " deg " << (o.ok ? "ok" : "FAIL") << " " << o.why << " " << o.detail << "\n";
+    }
     r.poses.push_back(o.T_odom_base);
     r.map_size.push_back(o.map_size);
     r.failures += o.ok ? 0 : 1;
@@ -117,9 +137,9 @@ Step scanToMap(const std::string& method, const Preprocess3DParams& pre, Deskew 
                bool voxel_planes = true) {
   LidarOdometry3DParams p;
   p.matcher.method = method;
-  if (voxel_planes) {  // [local_map3d] normal_neighbours = 0, normal_max_planarity = 0.05
-    p.local_map.target.normal_neighbours = 0;
-    p.local_map.target.normal_max_planarity = 0.05;
+  if (!voxel_planes) {  // the old k-NN normals: [local_map3d] normal_neighbours = 10, normal_max_planarity = 0.15
+    p.local_map.target.normal_neighbours = 10;
+    p.local_map.target.normal_max_planarity = 0.15;
   }
   auto odo = std::make_shared<LidarOdometry3D>(p);
   auto mm = std::make_shared<MotionModel>();
@@ -134,7 +154,16 @@ Step scanToMap(const std::string& method, const Preprocess3DParams& pre, Deskew 
     mm->advance(r.T_target_source, c.stamp_s);
     // The pose at the sweep's stamp (what the ground truth gives): T(stamp) = T(t_ref) T_ref_base(t_ref)^-1.
     const Eigen::Isometry3d T_stamp = t_ref != 0.0 ? r.T_target_source * motion.at(t_ref).inverse() : r.T_target_source;
-    return Outcome{T_stamp, r.converged, odo->localMapSize(), r.termination + (r.degenerate ? " degenerate " + std::to_string(r.degenerate_dims) : "")};
+    Outcome o{T_stamp, r.converged, odo->localMapSize(), r.termination + (r.degenerate ? " degenerate " + std::to_string(r.degenerate_dims) : ""), {}};
+    if (g_trace) {
+      std::ostringstream d;
+      d << "it " << r.iterations << " overlap " << fmt(r.overlap, 2) << " fit " << fmt(100 * r.fitness_m, 1) << " cm, pts "
+        << c.size() << " map " << odo->localMapSize() << " thr " << fmt(odo->pairingDistance(), 2);
+      d << " support " << r.localizability.transpose().format(Eigen::IOFormat(0));
+      if (r.degenerate) d << " basis0 " << r.degenerate_basis.col(0).transpose().format(Eigen::IOFormat(2));
+      o.detail = d.str();
+    }
+    return o;
   };
 }
 
@@ -146,7 +175,7 @@ Step frameToFrame(const std::string& method, const Preprocess3DParams& pre) {
   auto mm = std::make_shared<MotionModel>();
   return [=](const Cloud3& raw) {
     const Cloud3 c = preprocess(raw, pre);
-    Outcome o{mm->pose, true, 0, {}};
+    Outcome o{mm->pose, true, 0, {}, {}};
     if (*prev) {
       const Registration3DResult r = reg->align(c, **prev, mm->delta);
       o.ok = r.converged;
@@ -163,7 +192,7 @@ Step pclFrameToFrame(const std::string& method, const Preprocess3DParams& pre) {
   auto pcl = std::make_shared<bench::PclOdometry>(method);
   return [=](const Cloud3& raw) {
     const Cloud3 c = preprocess(raw, pre);
-    Outcome o{pcl->update(c.xyz), true, 0, {}};
+    Outcome o{pcl->update(c.xyz), true, 0, {}, {}};
     o.ok = pcl->lastConverged();
     return o;
   };
@@ -207,12 +236,6 @@ void score(Run& r, const Sequence3D& s, const Run* ref) {
   }
 }
 
-std::string fmt(double v, int prec) {
-  if (std::isnan(v)) return "–";
-  std::ostringstream o;
-  o << std::fixed << std::setprecision(prec) << v;
-  return o.str();
-}
 double mean(const std::vector<double>& v) {
   double s = 0;
   for (double x : v) s += x;
@@ -374,6 +397,7 @@ int main(int argc, char** argv) {
     else if (a == "--no-docs") docs.clear();
     else if (a == "--only" && i + 1 < argc) { only = argv[++i]; docs.clear(); }  // profiling: one method, no docs
     else if (a == "--no-raycast") no_raycast = true;
+    else if (a == "--trace") g_trace = true;
     else { std::cerr << "unknown argument " << a << "\n"; return 2; }
   }
   try {
@@ -394,8 +418,9 @@ int main(int argc, char** argv) {
        << "every method gets the same preprocessed sweeps and a constant-velocity guess. Sweeps come through\n"
        << "libs/io (our VLP-16 decoder: both firings, per-channel time). Ours deskews with the last constant twist\n"
        << "and registers at the sweep's middle (\"deskew to start\": the old reference; README \"Deskew convention\").\n"
-       << "Ours scan-to-map uses voxel-plane normals ([local_map3d] normal_neighbours = 0, normal_max_planarity = 0.05);\n"
-       << "\"k-NN normals\": the shipped INI values (10 neighbours, 0.15), as ini/lio-3d.ini runs it today.\n"
+       << "Ours scan-to-map uses the defaults: voxel-plane normals ([local_map3d] normal_neighbours = 0,\n"
+       << "normal_max_planarity = 0.05) and localizability degeneracy ([matcher3d] degeneracy_min_support = 10);\n"
+       << "\"k-NN normals\": the old values (10 neighbours, 0.15), as ini/lio-3d.ini still lists them.\n"
        << "PCL 1.13 (Debian):\n"
        << "`NormalDistributionsTransform` (resolution 1 m), `IterativeClosestPoint` and `GeneralizedIterativeClosestPoint`\n"
        << "(max correspondence 1 m), frame-to-frame. RTE: translation error over 10 m segments (KITTI style).\n\n";

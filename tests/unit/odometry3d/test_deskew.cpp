@@ -66,15 +66,25 @@ TEST(Deskew, PoseSamplesLikeAnImuUndoKnownDistortion) {
 }
 
 TEST(Deskew, DeskewedSweepRegistersBetter) {
+  // 10 m/s and 0.8 rad/s: the raw sweep is bent by up to 1 m and 4.6 deg. Registered to the scene at
+  // the stamp (truth: the identity), the deskewed sweep lands on it; the raw one cannot.
   const SweepMotion motion = SweepMotion::constantVelocity({10, 0, 0}, {0, 0, 0.8});
   const Distorted d = capture(motion);
   const Target3D target(observe(yard(0.15f, 0.5f), pose(0, 0, 1.8, 0, 0, 0), 40.f).xyz, Target3DParams{});
   Matcher3DParams p;
+  p.max_iterations = 50;
   const auto icp = makeRegistration3D(p);
-  const auto raw = evaluateAlignment3D(voxelDownsample(d.cloud, 0.4), target, Eigen::Isometry3d::Identity(), p);
-  const auto fixed = evaluateAlignment3D(voxelDownsample(deskew(d.cloud, motion), 0.4), target,
-                                         Eigen::Isometry3d::Identity(), p);
-  EXPECT_LT(fixed.fitness_m, 0.5 * raw.fitness_m);
+  const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
+  AlignOptions wide;
+  wide.max_correspondence_m = 1.0;
+  const auto raw = icp->align(voxelDownsample(d.cloud, 0.4), target, I, wide);
+  const auto fixed = icp->align(voxelDownsample(deskew(d.cloud, motion), 0.4), target, I, wide);
+  const double raw_error = translationError(raw.T_target_source, I) + 0.1 * rotationErrorDeg(raw.T_target_source, I);
+  EXPECT_TRUE(fixed.converged) << fixed.termination;
+  EXPECT_LT(translationError(fixed.T_target_source, I), 0.01);
+  EXPECT_LT(rotationErrorDeg(fixed.T_target_source, I), 0.05);
+  // Raw: wrong pose, or rejected by the gates.
+  EXPECT_TRUE(!raw.converged || raw_error > 0.05) << raw_error;
 }
 
 TEST(Deskew, TypedFailures) {

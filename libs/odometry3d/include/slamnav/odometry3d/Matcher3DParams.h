@@ -25,7 +25,15 @@ struct Matcher3DParams {
   double ndt_outlier_ratio = 0.55;  ///< Magnusson's p_outlier (PCL's default)
   int ndt_max_iterations = 15;      ///< NDT alone, or the coarse stage of hybrid
   double hybrid_rotation_window_deg = 5.0;  ///< the fine stage may turn this far from the coarse result
-  /// 0 disables; eigenvalue / largest of the scaled 6x6 Hessian below = degenerate direction.
+  /// Degeneracy by localizability (X-ICP, Tuna et al., T-RO 2024): per principal direction of the
+  /// translation and of the rotation part of the point-to-plane Hessian, the number of pairs whose
+  /// normal (translation) or normalised moment |p x n| / |p| (rotation) is aligned with it by at
+  /// least degeneracy_alignment; fewer than degeneracy_min_support pairs = degenerate. Noise-tilted
+  /// normals on corridor walls never count, a few oblique walls do. 0 = the eigenvalue ratio below.
+  double degeneracy_min_support = 10;
+  double degeneracy_alignment = 0.3;
+  /// Only with degeneracy_min_support = 0 (0 disables): eigenvalue / largest of the scaled 6x6
+  /// Hessian below = degenerate direction (Zhang et al.; flags yaw in open scenes, see README).
   double degeneracy_eigen_ratio = 1e-3;
   double min_residual_sigma_m = 0.01;  ///< floor of the residual std that scales the information
 
@@ -49,7 +57,12 @@ struct Matcher3DParams {
     v.field("ndt_outlier_ratio", ndt_outlier_ratio, "NDT outlier ratio", config::between(0, 0.99));
     v.field("ndt_max_iterations", ndt_max_iterations, "NDT iterations", config::between(1, 1000));
     v.field("hybrid_rotation_window_deg", hybrid_rotation_window_deg, "fine stage rotation window", config::positive());
-    v.field("degeneracy_eigen_ratio", degeneracy_eigen_ratio, "degenerate direction threshold", config::between(0, 1));
+    v.field("degeneracy_min_support", degeneracy_min_support,
+            "pairs aligned with a direction needed to observe it (0 = eigenvalue ratio)", config::nonNegative());
+    v.field("degeneracy_alignment", degeneracy_alignment, "|n . v| (or normalised moment) of a supporting pair",
+            config::between(0, 1));
+    v.field("degeneracy_eigen_ratio", degeneracy_eigen_ratio,
+            "degenerate direction threshold when degeneracy_min_support = 0", config::between(0, 1));
     v.field("min_residual_sigma_m", min_residual_sigma_m, "residual std floor", config::positive());
   }
   void validate() const {}

@@ -44,7 +44,18 @@ struct Registration3DResult {
   bool converged = false;   ///< the pose is usable (converged or max_iterations, every gate passed)
   bool degenerate = false;  ///< some direction was unconstrained and kept at the guess / prior
   int degenerate_dims = 0;
-  Matrix6d degenerate_basis = Matrix6d::Zero();  ///< columns 0..dims-1: those directions (scaled tangent)
+  /// Columns 0..dims-1: those directions, orthonormal in the scaled tangent (translation in metres,
+  /// rotation times scale_radius_m), base (source) frame. With localizability (the default) each is
+  /// a pure translation axis (rotation part 0) or a pure rotation axis (translation part 0).
+  Matrix6d degenerate_basis = Matrix6d::Zero();
+  double scale_radius_m = 1.0;  ///< RMS radius of the source: the scale of the rotation part above
+  /// `information` with the degenerate directions projected out (zero information along them, the
+  /// rest unchanged): what the scan measured. Same tangent as `information`.
+  Matrix6d information_observable = Matrix6d::Zero();
+  /// Localizability: pairs supporting each principal direction, translation axes (0..2) then rotation
+  /// axes (3..5), the axes in localizability_axes (unit, base frame; columns 0..2 translation, 3..5 rotation).
+  Vector6d localizability = Vector6d::Zero();
+  Eigen::Matrix<double, 3, 6> localizability_axes = Eigen::Matrix<double, 3, 6>::Zero();
   std::string termination;  ///< one of termination::k*
 };
 

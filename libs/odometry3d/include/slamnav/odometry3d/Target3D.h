@@ -23,9 +23,12 @@ struct Target3DParams {
   /// k of the k-nearest neighbourhood of a point's normal; 0: every point of a voxel takes the
   /// plane of the voxel's Gaussian (all points ever offered, so one sweep's ring pattern cannot
   /// fake a line; no neighbour search at insert). See docs/benchmarks.md, section odometry3d.
-  int normal_neighbours = 10;
+  /// Default 0 (voxel planes): with 0.2 deg VLP-16 rings 10-NN normals fit ring lines (campus: stuck, 100 %).
+  int normal_neighbours = 0;
   int normal_min_neighbours = 5;   ///< fewer within a voxel edge: no normal
-  double normal_max_planarity = 0.15;  ///< smallest / middle eigenvalue above this: not a plane, no normal
+  /// Smallest / middle eigenvalue above this: not a plane, no normal (0.05 for voxel planes; 0.15 was k-NN's).
+  /// Voxel planes also need middle / largest >= this (a line has no normal).
+  double normal_max_planarity = 0.05;
   int ndt_min_points_per_cell = 5;     ///< fewer: the cell has no Gaussian
 
   template <class V>

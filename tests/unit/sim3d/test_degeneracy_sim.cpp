@@ -1,0 +1,126 @@
+// Degeneracy reported by the 3D lidar odometry on the simulator's own sweeps
+// (scenarios/3d-corridor.ini and 3d-parking.ini, cast, decoded by libs/io,
+// deskewed with the true motion): in the corridor the registration flags the
+// translation along the corridor axis (within a few degrees), keeps the
+// prediction along it, corrects the rest, and `information_observable` carries
+// no information along it; in the parking lot nothing is flagged.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "slamnav/io/Vlp16Decoder.h"
+#include "slamnav/odometry3d/Deskew.h"
+#include "slamnav/odometry3d/LidarOdometry3D.h"
+#include "slamnav/odometry3d/Preprocess3D.h"
+#include "slamnav/sim3d/Scenario3D.h"
+#include "slamnav/sim3d/Trajectory.h"
+#include "slamnav/sim3d/World.h"
+
+using namespace slamnav;
+using namespace slamnav::sim3d;
+
+namespace {
+
+struct SimRun {
+  std::vector<odometry3d::Cloud3> clouds;   ///< base frame, deskewed to the stamp with the true motion
+  std::vector<Eigen::Isometry3d> T_world_base;  ///< truth at each stamp
+};
+
+SimRun simulateSweeps(const std::string& scenario, std::size_t first, std::size_t count) {
+  const Scenario3D s = loadScenario3D(std::string(SLAMNAV_SOURCE_DIR) + "/scenarios/" + scenario);
+  const Trajectory traj(s.trajectory);
+  const World world = buildWorld(s.world, s.scenario.seed, traj.pathSamples(1.0));
+  const Vlp16Simulator lidar(s.lidar, s.scenario.seed * 4);
+  const Eigen::Isometry3d T_base_lidar = poseFromVector(s.lidar.pose_on_base);
+  std::vector<io::Vlp16Laser> calib;
+  for (const LaserCalib& l : vlp16Calibration()) calib.push_back({l.vertical_rad, 0, 0, 0, 0});
+  SimRun run;
+  for (std::size_t n = first; n < first + count; ++n) {
+    const Vlp16Sweep sw = lidar.sweep(n, world, traj, s.scenario.start_epoch_s);
+    const io::Vlp16Points pts =
+        io::decodeVlp16(sw.packets[0].data(), sw.packets.size(), calib, {s.lidar.min_range_m, s.lidar.max_range_m});
+    odometry3d::Cloud3 c;
+    c.xyz = pts.xyz;
+    c.time_s = pts.time_s;
+    c.ring = pts.ring;
+    c.stamp_s = sw.stamp_s;
+    c = odometry3d::transformCloud(c, T_base_lidar);
+    const Eigen::Isometry3d T0 = traj.pose(sw.stamp_s);
+    std::vector<double> t;
+    std::vector<Eigen::Isometry3d> T;
+    for (int k = -1; k <= 22; ++k) t.push_back(0.005 * k), T.push_back(T0.inverse() * traj.pose(sw.stamp_s + 0.005 * k));
+    run.clouds.push_back(odometry3d::preprocess(odometry3d::deskew(c, odometry3d::SweepMotion::fromSamples(t, T)), {}));
+    run.T_world_base.push_back(T0);
+  }
+  return run;
+}
+
+struct Flags {
+  int sweeps = 0, degenerate = 0, along_axis = 0;
+  std::string supports;  ///< localizability of the flagged sweeps (for the failure message)
+  double worst_kept_error_m = 0, worst_corrected_error_m = 0, worst_observable_info = 0, info_across = 0;
+};
+
+/// Lidar-only odometry from the true poses offset by `offset_base` (in the base frame): the
+/// prediction is off by a known amount, the flag and the kept / corrected offset are measured.
+Flags run(const SimRun& sim, const Eigen::Vector3d& axis_world, const Eigen::Vector3d& offset_base) {
+  odometry3d::LidarOdometry3DParams p;
+  odometry3d::LidarOdometry3D odo(p);
+  Flags f;
+  const Eigen::Isometry3d W0 = sim.T_world_base.front();
+  for (std::size_t k = 0; k < sim.clouds.size(); ++k) {
+    const Eigen::Isometry3d truth = W0.inverse() * sim.T_world_base[k];
+    Eigen::Isometry3d predicted = truth;
+    if (k > 0) predicted.translation() += truth.rotation() * offset_base;
+    const auto r = odo.update(sim.clouds[k], predicted, odometry3d::Matrix6d::Zero());
+    // Scored from the third sweep: a map of one sweep is mostly single ring lines, which have no
+    // plane (no normal), so the second sweep sees few planes anywhere.
+    if (k < 2) continue;
+    ++f.sweeps;
+    if (!r.degenerate) continue;
+    ++f.degenerate;
+    std::ostringstream o;
+    o << " [" << k << ": " << r.localizability.transpose() << "]";
+    f.supports += o.str();
+    // The first degenerate direction: translation only, along the corridor (base frame).
+    const Eigen::Vector3d t = r.degenerate_basis.col(0).head<3>();
+    const Eigen::Vector3d axis_base = (W0.rotation() * truth.rotation()).transpose() * axis_world;
+    const double angle = std::acos(std::min(1.0, std::abs(t.normalized().dot(axis_base))));
+    if (r.degenerate_basis.col(0).tail<3>().norm() < 1e-9 && angle < 5 * M_PI / 180) ++f.along_axis;
+    // Along the axis the prediction is kept, across it the scan corrects it.
+    const Eigen::Vector3d err_base = truth.rotation().transpose() * (r.T_target_source.translation() - truth.translation());
+    f.worst_kept_error_m = std::max(f.worst_kept_error_m, std::abs(err_base.dot(axis_base) - offset_base.dot(axis_base)));
+    f.worst_corrected_error_m = std::max(f.worst_corrected_error_m, (err_base - axis_base * err_base.dot(axis_base)).norm());
+    Eigen::Matrix<double, 6, 1> v = Eigen::Matrix<double, 6, 1>::Zero();
+    v.head<3>() = axis_base;
+    f.worst_observable_info = std::max(f.worst_observable_info, v.dot(r.information_observable * v));
+    Eigen::Matrix<double, 6, 1> across = Eigen::Matrix<double, 6, 1>::Zero();
+    across(2) = 1;  // the floor constrains z
+    f.info_across = std::max(f.info_across, across.dot(r.information_observable * across));
+  }
+  return f;
+}
+
+}  // namespace
+
+TEST(DegeneracyOnSimulatedSweeps, CorridorFlagsItsAxisAndKeepsThePredictionAlongIt) {
+  // 3d-corridor: 2 s static, 3 s ramp to 2 m/s along +x between walls 6.5 m apart.
+  const SimRun sim = simulateSweeps("3d-corridor.ini", 60, 12);
+  // The prediction is 8 cm ahead along the corridor and 6 cm to the side.
+  const Flags f = run(sim, Eigen::Vector3d::UnitX(), Eigen::Vector3d(0.08, 0.06, 0.0));
+  ASSERT_EQ(f.sweeps, 10);
+  EXPECT_GE(f.degenerate, 9) << "of " << f.sweeps;
+  EXPECT_EQ(f.along_axis, f.degenerate);
+  EXPECT_LT(f.worst_kept_error_m, 0.01);       // along the axis: the prediction, exactly
+  EXPECT_LT(f.worst_corrected_error_m, 0.03);  // across: the 6 cm offset removed by the walls
+  EXPECT_LT(f.worst_observable_info, 1e-3 * f.info_across);  // the flagged axis is within ~2 deg of x
+  EXPECT_GT(f.info_across, 1e4);
+}
+
+TEST(DegeneracyOnSimulatedSweeps, ParkingIsNotDegenerate) {
+  const SimRun sim = simulateSweeps("3d-parking.ini", 60, 8);
+  const Flags f = run(sim, Eigen::Vector3d::UnitX(), Eigen::Vector3d(0.08, 0.06, 0.0));
+  ASSERT_EQ(f.sweeps, 6);
+  EXPECT_EQ(f.degenerate, 0) << f.supports;
+}
