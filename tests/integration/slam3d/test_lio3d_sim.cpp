@@ -65,8 +65,11 @@ TEST_F(Lio3DSim, MapsAShortRunWithinTheGroundTruthBound) {
   const eval::AteResult ate = eval::computeAte(est, gt, p);
   ASSERT_TRUE(ate.ok());
   std::printf("SE(3) ATE %.4f m, %.3f deg\n", ate.translation_m.rmse, ate.rotation_deg.rmse);
-  EXPECT_LT(ate.translation_m.rmse, 0.06);  // measured 0.031 m, 0.23 deg over ~30 m with a turn
-  EXPECT_LT(ate.rotation_deg.rmse, 0.4);
+  // Measured 0.046 m, 0.49 deg over ~30 m with a turn with the shipped voxel-plane normals
+  // ([local_map3d] normal_neighbours = 0); k-NN normals gave 0.031 m, 0.23 deg here but fit ring
+  // lines on longer runs (campus lidar only: 39 m vs 0.07 m ATE).
+  EXPECT_LT(ate.translation_m.rmse, 0.06);
+  EXPECT_LT(ate.rotation_deg.rmse, 0.6);
   // Without alignment too: the map frame is gravity-aligned and the GNSS factors tie it to ENU.
   p.alignment = eval::Alignment::None;
   EXPECT_LT(eval::computeAte(est, gt, p).translation_m.rmse, 0.3);
