@@ -22,8 +22,5 @@ foreach(_lib io backend imu odometry odometry3d mapping planning control navigat
     target_link_libraries(slamnav PRIVATE slamnav::${_lib})
   endif()
 endforeach()
-foreach(_lib io backend imu odometry odometry3d mapping planning control navigation sim sim3d eval slam slam3d live)
-  if(TARGET slamnav::${_lib})
-    target_link_libraries(slamnav-hw PRIVATE slamnav::${_lib})
-  endif()
-endforeach()
+# live brings its own dependencies (slam, slam3d, navigation, sim, eval, io).
+target_link_libraries(slamnav-hw PRIVATE slamnav::live slamnav::sim3d)
