@@ -2,22 +2,37 @@
 #include "slamnav/backend/BlockHessian.h"
 
 #include <algorithm>
+#include <cassert>
 
 namespace slamnav::backend {
 
-BlockHessian::BlockHessian(const PoseGraph& graph, const std::vector<bool>& held) {
+namespace {
+
+std::vector<int> freeInIndexOrder(const std::vector<bool>& held) {
+  std::vector<int> order;
+  for (std::size_t v = 0; v < held.size(); ++v)
+    if (!held[v]) order.push_back(static_cast<int>(v));
+  return order;
+}
+
+}  // namespace
+
+BlockHessian::BlockHessian(const PoseGraph& graph, const std::vector<bool>& held)
+    : BlockHessian(graph, held, freeInIndexOrder(held)) {}
+
+BlockHessian::BlockHessian(const PoseGraph& graph, const std::vector<bool>& held, const std::vector<int>& order) {
   const auto& vars = graph.variables();
   const int nv = static_cast<int>(vars.size());
   offset_.assign(nv, -1);
   dim_.resize(nv);
-  for (int v = 0; v < nv; ++v) {
-    dim_[v] = vars[v].dim();
-    if (!held[v]) {
-      offset_[v] = n_;
-      n_ += dim_[v];
-    }
+  for (int v = 0; v < nv; ++v) dim_[v] = vars[v].dim();
+  (void)held;  // only checked below
+  for (int v : order) {
+    assert(!held[v] && offset_[v] < 0);
+    offset_[v] = n_;
+    n_ += dim_[v];
   }
-  // Block-column neighbourhoods (sorted by variable index = by offset).
+  // Block-column neighbourhoods, sorted by offset.
   std::vector<std::vector<int>> nb(nv);
   for (std::size_t f = 0; f < graph.factors().size(); ++f) {
     vars_.push_back(graph.factorVariables(f));
@@ -27,7 +42,7 @@ BlockHessian::BlockHessian(const PoseGraph& graph, const std::vector<bool>& held
   }
   for (int v = 0; v < nv; ++v) {
     if (offset_[v] >= 0) nb[v].push_back(v);
-    std::sort(nb[v].begin(), nb[v].end());
+    std::sort(nb[v].begin(), nb[v].end(), [&](int a, int b) { return offset_[a] < offset_[b]; });
     nb[v].erase(std::unique(nb[v].begin(), nb[v].end()), nb[v].end());
   }
   col_nnz_.assign(nv, 0);
@@ -43,8 +58,7 @@ BlockHessian::BlockHessian(const PoseGraph& graph, const std::vector<bool>& held
   int* inner = H_.innerIndexPtr();
   std::vector<int> col_start(nv, -1);  // value index of the first entry of v's first column
   int pos = 0;
-  for (int v = 0; v < nv; ++v) {
-    if (offset_[v] < 0) continue;
+  for (int v : order) {
     col_start[v] = pos;
     for (int c = 0; c < dim_[v]; ++c) {
       outer[offset_[v] + c] = pos;

@@ -45,7 +45,7 @@ void IncrementalOptimizer::addFactor(std::shared_ptr<const Factor> f, std::share
 void IncrementalOptimizer::linearizeFactor(std::size_t f) {
   const auto& e = graph_.factors()[f];
   e.factor->linearize(graph_.refs(f, lin_), cache_[f]);
-  const double s = cache_[f].r.dot(e.factor->information() * cache_[f].r);
+  const double s = quadraticForm(e.factor->information(), cache_[f].r);
   weight_[f] = e.kernel ? e.kernel->evaluate(s).weight : 1.0;
 }
 

@@ -3,9 +3,11 @@
 
 #include <Eigen/SVD>
 #include <Eigen/SparseCholesky>
+#include <complex>
 #include <deque>
 #include <optional>
 
+#include "slamnav/backend/BlockOrdering.h"
 #include "slamnav/backend/Gauge.h"
 #include "slamnav/backend/RelativePoseFactor.h"
 
@@ -204,15 +206,114 @@ Eigen::MatrixXd chordalTranslations(const std::vector<Variable>& values, const s
   return solveSpd(T, P.nf, Bt);
 }
 
+/// SE(2): both stages on one fill-reducing order of the free poses. The rotation
+/// stage in complex form (z = e^{iθ}, z_b = e^{iθ_ab} z_a): the real 2×2 system
+/// above acts on each column of Rᵀ as this complex multiplication, so its
+/// solution (a scaled rotation) projects onto SO(2) by normalising z.
+std::vector<Variable> chordal2d(const PoseGraph& graph, const std::vector<bool>& anchor) {
+  std::vector<Variable> values = graph.variables();
+  struct Rel2 {
+    int a, b;
+    std::complex<double> w_ab;
+    Eigen::Vector2d t;
+    double w_rot, w_trans;
+  };
+  std::vector<Rel2> rel;
+  rel.reserve(graph.factors().size());
+  for (std::size_t f = 0; f < graph.factors().size(); ++f) {
+    const auto* e = dynamic_cast<const RelativePoseFactor2*>(graph.factors()[f].factor.get());
+    if (!e) continue;
+    const Information& I = e->information();
+    rel.push_back({graph.factorVariables(f)[0], graph.factorVariables(f)[1], std::polar(1.0, e->measurement().z()),
+                   e->measurement().head<2>(), I(2, 2), 0.5 * (I(0, 0) + I(1, 1))});
+  }
+  const int nv = static_cast<int>(values.size());
+  std::vector<bool> in_rel(nv, false);
+  for (const auto& e : rel) in_rel[e.a] = in_rel[e.b] = true;
+  std::vector<int> idx(nv, -1);
+  int nf = 0;
+  for (int v = 0; v < nv; ++v)
+    if (in_rel[v] && !anchor[v]) idx[v] = nf++;
+  if (nf == 0) return values;
+  std::vector<std::pair<int, int>> edges;
+  edges.reserve(rel.size());
+  for (const auto& e : rel)
+    if (idx[e.a] >= 0 && idx[e.b] >= 0) edges.push_back({idx[e.a], idx[e.b]});
+  const std::vector<int> order = fillReducingOrder(nf, edges);
+  std::vector<int> pos(nf);
+  for (int k = 0; k < nf; ++k) pos[order[k]] = k;
+  for (int& i : idx)
+    if (i >= 0) i = pos[i];
+  using C = std::complex<double>;
+  std::vector<Eigen::Triplet<C>> TR;
+  std::vector<Eigen::Triplet<double>> TT;
+  TR.reserve(4 * rel.size() + nf);
+  TT.reserve(4 * rel.size() + nf);
+  Eigen::VectorXcd bz = Eigen::VectorXcd::Zero(nf);
+  for (int i = 0; i < nf; ++i) {
+    TR.emplace_back(i, i, 1e-12);  // keeps isolated rows solvable
+    TT.emplace_back(i, i, 1e-12);
+  }
+  auto zOf = [&](int v) { return std::polar(1.0, values[v].se2.z()); };
+  for (const auto& e : rel) {
+    const int a = idx[e.a], b = idx[e.b];
+    const double w = e.w_rot;
+    if (a >= 0) TR.emplace_back(a, a, w), TT.emplace_back(a, a, e.w_trans);
+    if (b >= 0) TR.emplace_back(b, b, w), TT.emplace_back(b, b, e.w_trans);
+    if (a >= 0 && b >= 0) {
+      TR.emplace_back(b, a, -w * e.w_ab);
+      TR.emplace_back(a, b, -w * std::conj(e.w_ab));
+      TT.emplace_back(a, b, -e.w_trans);
+      TT.emplace_back(b, a, -e.w_trans);
+    } else if (a >= 0) {
+      bz[a] += w * std::conj(e.w_ab) * zOf(e.b);
+    } else if (b >= 0) {
+      bz[b] += w * e.w_ab * zOf(e.a);
+    }
+  }
+  Eigen::SparseMatrix<C> MR(nf, nf);
+  MR.setFromTriplets(TR.begin(), TR.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<C>, Eigen::Upper, Eigen::NaturalOrdering<int>> ldlt_r(MR);
+  const Eigen::VectorXcd z = ldlt_r.solve(bz);
+  std::vector<double> theta(nv);
+  for (int v = 0; v < nv; ++v) theta[v] = idx[v] >= 0 ? std::arg(z[idx[v]]) : values[v].se2.z();
+  Eigen::MatrixXd bt = Eigen::MatrixXd::Zero(nf, 2);
+  for (const auto& e : rel) {
+    const int a = idx[e.a], b = idx[e.b];
+    const Eigen::Vector2d d = rot2(theta[e.a]) * e.t;
+    const double w = e.w_trans;
+    if (a >= 0 && b >= 0) {
+      bt.row(b) += w * d.transpose();
+      bt.row(a) -= w * d.transpose();
+    } else if (a >= 0) {
+      bt.row(a) += w * (values[e.b].se2.head<2>() - d).transpose();
+    } else if (b >= 0) {
+      bt.row(b) += w * (values[e.a].se2.head<2>() + d).transpose();
+    }
+  }
+  Eigen::SparseMatrix<double> MT(nf, nf);
+  MT.setFromTriplets(TT.begin(), TT.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>> ldlt_t(MT);
+  const Eigen::MatrixXd X = ldlt_t.solve(bt);
+  for (int v = 0; v < nv; ++v)
+    if (idx[v] >= 0)
+      values[v] = Variable::makeSe2(values[v].key, X(idx[v], 0), X(idx[v], 1), theta[v], values[v].fixed);
+  return values;
+}
+
 }  // namespace
 
 std::vector<Variable> chordalInit(const PoseGraph& graph) {
   std::vector<Variable> values = graph.variables();
+  const std::vector<bool> anchor = roots(graph, {});
+  bool planar = true;
+  for (std::size_t f = 0; f < graph.factors().size() && planar; ++f)
+    planar = dynamic_cast<const RelativePoseFactor3*>(graph.factors()[f].factor.get()) == nullptr;
+  if (planar) return chordal2d(graph, anchor);
   const std::vector<Relative> rel = relatives(graph);
   if (rel.empty()) return values;
   ChordalProblem P;
   P.D = values[rel[0].a].kind == VariableKind::Se2 ? 2 : 3;
-  const std::vector<bool> anchor = roots(graph, {});
   P.in_rel.assign(values.size(), false);
   for (const auto& e : rel) P.in_rel[e.a] = P.in_rel[e.b] = true;
   P.idx.assign(values.size(), -1);

@@ -21,7 +21,7 @@ Cost linearizeInto(const PoseGraph& graph, const std::vector<Variable>& values, 
   for (std::size_t f = 0; f < graph.factors().size(); ++f) {
     const auto& e = graph.factors()[f];
     e.factor->linearize(graph.refs(f, values), lin);
-    const double s = lin.r.dot(e.factor->information() * lin.r);
+    const double s = quadraticForm(e.factor->information(), lin.r);
     const RobustValue rv = e.kernel ? e.kernel->evaluate(s) : RobustValue{s, 1.0};
     c.chi2 += s;
     c.robust += rv.rho;

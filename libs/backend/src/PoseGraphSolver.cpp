@@ -9,8 +9,10 @@ namespace slamnav::backend {
 namespace {
 
 /// The guess is already within the noise: low χ² per residual dimension and no outlying factor.
-bool guessWithinNoise(const PoseGraph& graph, const InitParams& init) {
-  double chi2 = 0, worst = 0, dims = 0;
+/// `chi2` gets the guess's χ².
+bool guessWithinNoise(const PoseGraph& graph, const InitParams& init, double& chi2) {
+  double worst = 0, dims = 0;
+  chi2 = 0;
   for (std::size_t f = 0; f < graph.factors().size(); ++f) {
     const double s = graph.factors()[f].factor->chi2(graph.refs(f, graph.variables()));
     chi2 += s;
@@ -25,21 +27,21 @@ bool guessWithinNoise(const PoseGraph& graph, const InitParams& init) {
 SolveReport solvePoseGraph(const PoseGraph& graph, const InitParams& init, const OptimizerParams& params) {
   const auto t0 = std::chrono::steady_clock::now();
   SolveReport report;
-  report.file_chi2 = graph.chi2();
-  PoseGraph start = graph;
   report.initialization = init.initialization;
+  const bool keep = guessWithinNoise(graph, init, report.file_chi2);
+  std::vector<Variable> start;  // empty: the graph's own values
   if (init.initialization == "spanning_tree") {
-    start.setValues(spanningTreeInit(graph));
-  } else if (init.initialization == "auto" && guessWithinNoise(graph, init)) {
+    start = spanningTreeInit(graph);
+  } else if (init.initialization == "auto" && keep) {
     report.initialization = "file";
   } else if (init.initialization == "chordal" || init.initialization == "auto") {
-    const std::vector<Variable> chordal = chordalInit(graph);
+    std::vector<Variable> chordal = chordalInit(graph);
     const bool better = graph.chi2(chordal) < report.file_chi2;
-    if (init.initialization == "chordal" || better) start.setValues(chordal);
+    if (init.initialization == "chordal" || better) start = std::move(chordal);
     if (init.initialization == "auto") report.initialization = better ? "chordal" : "file";
   }
   report.init_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  report.result = optimize(start, params);
+  report.result = start.empty() ? optimize(graph, params) : optimize(graph, start, params);
   report.result.seconds += report.init_seconds;
   return report;
 }

@@ -5,12 +5,14 @@
 // replayed edge by edge through the incremental optimiser (partial and full
 // re-factorisation) and a periodic batch re-solve. Writes the <!-- backend -->
 // section of docs/benchmarks.md (BENCH_INCREMENTAL_ONLY=1: only its nested
-// <!-- backend-incremental --> part).
+// <!-- backend-incremental --> part; BENCH_BATCH_ONLY=1: only the batch table, the
+// incremental part kept as it is in the file).
 //
 //   build-backend/bin/bench_backend [--mrpt-cap-s 120] [--replay-cap-s 300] [--batch-every 100]
 //                                   [--out docs/benchmarks.md] [FILES...]
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -241,6 +243,18 @@ std::string replayTable(const std::vector<ReplayRow>& rows, int batch_every, dou
   return o.str();
 }
 
+/// The current text of the nested <!-- backend-incremental --> section of `path` ("" if absent).
+std::string currentIncremental(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str(), begin = "<!-- BEGIN backend-incremental -->\n",
+                    end = "<!-- END backend-incremental -->";
+  const std::size_t a = text.find(begin), b = text.find(end);
+  if (a == std::string::npos || b == std::string::npos || b < a) return "";
+  return text.substr(a + begin.size(), b - a - begin.size());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -267,6 +281,7 @@ int main(int argc, char** argv) {
     for (const auto& f : files) cmd += " " + f;
   std::vector<Row> rows;
   const bool incremental_only = std::getenv("BENCH_INCREMENTAL_ONLY") != nullptr;
+  const bool batch_only = std::getenv("BENCH_BATCH_ONLY") != nullptr;
   if (incremental_only) files.clear();
   for (const auto& f : files) {
     rows.push_back(runFile(f, cap));
@@ -278,6 +293,13 @@ int main(int argc, char** argv) {
   }
   std::vector<ReplayRow> replays;
   std::vector<std::string> replay_files = {"m3500_2D", "intel", "city10000", "sphere2500"};
+  if (batch_only) {  // the batch table only; the incremental subsection stays as it is in the file
+    const std::string text = table(rows, cap, cmd) + "\n<!-- BEGIN backend-incremental -->\n" +
+                             currentIncremental(out) + "<!-- END backend-incremental -->\n";
+    std::fputs(text.c_str(), stdout);
+    common::replaceMarkedSection(out, "backend", text);
+    return 0;
+  }
   if (const char* only = std::getenv("BENCH_REPLAY_FILES")) {  // e.g. "m3500_2D,intel" (profiling; table not written)
     replay_files.clear();
     std::stringstream list(only);

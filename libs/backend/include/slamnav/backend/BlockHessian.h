@@ -16,6 +16,9 @@ class BlockHessian {
  public:
   /// `held[v]` marks variables held constant (not part of the system).
   BlockHessian(const PoseGraph& graph, const std::vector<bool>& held);
+  /// Same, with the free variables laid out in `order` (each free variable once, e.g.
+  /// fillReducingOrder()): H is then already in elimination order.
+  BlockHessian(const PoseGraph& graph, const std::vector<bool>& held, const std::vector<int>& order);
 
   int size() const { return n_; }
   int offset(int var) const { return offset_[var]; }  ///< -1 when held

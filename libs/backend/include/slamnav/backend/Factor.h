@@ -30,6 +30,13 @@ struct Linearization {
   std::array<JacobianBlock, kMaxFactorKeys> J;  ///< J[i] = ∂r/∂δx_i (dim × var i dim)
 };
 
+/// rᵀΩr, unrolled for the 3- and 6-dimensional residuals of pose factors.
+inline double quadraticForm(const Information& omega, const Residual& r) {
+  if (r.size() == 3) return r.head<3>().dot(omega.topLeftCorner<3, 3>() * r.head<3>());
+  if (r.size() == 6) return r.head<6>().dot(omega.topLeftCorner<6, 6>() * r.head<6>());
+  return r.dot(omega * r);
+}
+
 class Factor {
  public:
   Factor(std::vector<Key> keys, Information information, FactorRole role)
@@ -48,8 +55,7 @@ class Factor {
   virtual void linearize(const VariableRefs& vars, Linearization& out) const = 0;
 
   double chi2(const VariableRefs& vars) const {
-    const Residual r = residual(vars);
-    return r.dot(information_ * r);
+    return quadraticForm(information_, residual(vars));
   }
 
  private:

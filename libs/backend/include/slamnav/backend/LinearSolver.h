@@ -30,5 +30,11 @@ class LinearSolver {
 const std::vector<std::string>& linearSolverNames();
 bool haveCholmod();
 std::unique_ptr<LinearSolver> makeLinearSolver(const std::string& name, int max_block_dim);
+/// The solver "auto" resolves to ("eigen_ldlt" or "cholmod").
+std::string resolveLinearSolver(const std::string& name, int max_block_dim);
+/// For an H that is already in a fill-reducing order (BlockHessian built with
+/// fillReducingOrder()): factorised as given — no ordering in analyze(), no
+/// permuted copy in factorize(); eigen_ldlt reads only H's upper triangle.
+std::unique_ptr<LinearSolver> makePreorderedLinearSolver(const std::string& name, int max_block_dim);
 
 }  // namespace slamnav::backend

@@ -27,7 +27,8 @@ struct OptimizeResult {
   std::vector<Variable> values;  ///< optimised values, in graph order
   double initial_chi2 = 0, final_chi2 = 0;  ///< Σ rᵀΩr (without robust kernels)
   double initial_cost = 0, final_cost = 0;  ///< Σ ρ(rᵀΩr) (what is minimised)
-  int iterations = 0;
+  int iterations = 0;       ///< steps taken or tried (linear solves)
+  int factorizations = 0;   ///< numeric factorisations of H (a final chord step reuses the last one)
   Termination termination = Termination::NothingToOptimize;
   double seconds = 0;
   std::string linear_solver;
@@ -35,5 +36,7 @@ struct OptimizeResult {
 };
 
 OptimizeResult optimize(const PoseGraph& graph, const OptimizerParams& params);
+/// From `initial` (the graph's variables with other values, same order) instead of the graph's own values.
+OptimizeResult optimize(const PoseGraph& graph, const std::vector<Variable>& initial, const OptimizerParams& params);
 
 }  // namespace slamnav::backend
