@@ -59,7 +59,8 @@ Lio3D::Lio3D(const Lio3DConfig& cfg)
       selector_(cfg.keyframes),
       graph_(std::make_unique<KeyframeGraph3D>(graphParams(cfg))),
       imu_(cfg.imu.max_sample_gap_s, cfg.lio.imu_tolerance_s),
-      wheel_(cfg.wheel.max_gap_s) {}
+      wheel_(cfg.wheel.max_gap_s),
+      kf_clouds_(std::size_t(cfg.lio.keyframe_clouds_in_memory)) {}
 
 Lio3D::~Lio3D() = default;
 
@@ -183,6 +184,14 @@ SweepResult Lio3D::processSweep(const Cloud3& sweep) {
   // Deskew (IMU rotation + velocity, or constant velocity) to the reference time t_ref: the
   // sweep's middle (or its start); the pipeline's poses stay at the sweep stamp (its start):
   // T(stamp) = T(stamp + t_ref) * motion(t_ref)^-1.
+  auto& stage = stats_.stage_cpu_s;
+  double cpu_mark = threadCpuSeconds();
+  // Adds the CPU time since the last mark to one stage.
+  auto lap = [&cpu_mark](double& acc) {
+    const double now = threadCpuSeconds();
+    acc += now - cpu_mark;
+    cpu_mark = now;
+  };
   Cloud3 deskewed = sweep;
   double t_ref = 0.0;
   Eigen::Isometry3d M_ref = Eigen::Isometry3d::Identity();  // T_stamp_base(t_ref)
@@ -196,8 +205,10 @@ SweepResult Lio3D::processSweep(const Cloud3& sweep) {
       deskewed = odometry3d::deskew(sweep, motion);
     }
   }
+  lap(stage.deskew);
   Cloud3 cloud = odometry3d::preprocess(deskewed, cfg_.preprocess);
   cloud.stamp_s = stamp + t_ref;
+  lap(stage.preprocess);
 
   // Prediction: constant velocity, the rotation from the gyro and the translation from the wheels
   // when they cover the interval.
@@ -220,6 +231,7 @@ SweepResult Lio3D::processSweep(const Cloud3& sweep) {
     }
   }
   const odometry3d::Registration3DResult r = odo_.update(cloud, pred * M_ref, prior);
+  lap(stage.registration);
   const bool first = !prev_stamp_s_;
   const bool registered = r.converged || first;
   if (!registered) ++stats_.registration_failures;
@@ -274,8 +286,10 @@ SweepResult Lio3D::processSweep(const Cloud3& sweep) {
     out.T_map_base = T;
   } else {
     if (selector_.decide(stamp, T, v_odom_.norm())) {
+      lap(stage.other);
       addKeyframe(t_ref != 0.0 ? odometry3d::transformCloud(cloud, M_ref) : cloud, T, stamp);
       out.keyframe = true;
+      cpu_mark = threadCpuSeconds();  // addKeyframe timed its own stages
     }
     const std::size_t kf = kf_T_odom_.size() - 1;
     if (kf == 0 && !before_first_kf_.empty()) {
@@ -286,6 +300,7 @@ SweepResult Lio3D::processSweep(const Cloud3& sweep) {
     out.T_map_base = graph_->pose(kf) * sweeps_.back().T_kf_base;
   }
   out.local_map_points = odo_.localMapSize();
+  lap(stage.other);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   out.cpu_seconds = threadCpuSeconds() - cpu_start;
   stats_.sweep_seconds_sum += out.seconds;
@@ -299,6 +314,7 @@ SweepResult Lio3D::processSweep(const Cloud3& sweep) {
 }
 
 void Lio3D::addKeyframe(const Cloud3& cloud, const Eigen::Isometry3d& T_odom_base, double stamp_s) {
+  const double cpu0 = threadCpuSeconds();
   const std::size_t k = kf_T_odom_.size();
   std::optional<imu::PreintegratedImu> pre;
   Eigen::Isometry3d guess = T_map_odom0_ * T_odom_base, rel = Eigen::Isometry3d::Identity();
@@ -336,17 +352,18 @@ void Lio3D::addKeyframe(const Cloud3& cloud, const Eigen::Isometry3d& T_odom_bas
   }
   edge_degenerate_dims_ = 0;
   kf_T_odom_.push_back(T_odom_base);
-  // Compact: xyz only (the loop verification and the maps need nothing else), optionally thinner.
-  Cloud3 kept;
-  kept.stamp_s = cloud.stamp_s;
-  kept.xyz = cfg_.lio.keyframe_voxel_m > 0 ? odometry3d::voxelDownsample(cloud, cfg_.lio.keyframe_voxel_m).xyz : cloud.xyz;
-  stats_.keyframe_cloud_points += kept.size();
-  kf_clouds_.push_back(std::move(kept));
+  // Compact: xyz only (the loop verification and the maps need nothing else), optionally thinner;
+  // older ones spilled to the store's file.
+  Eigen::Matrix3Xf kept =
+      cfg_.lio.keyframe_voxel_m > 0 ? odometry3d::voxelDownsample(cloud, cfg_.lio.keyframe_voxel_m).xyz : cloud.xyz;
+  stats_.keyframe_cloud_points += std::size_t(kept.cols());
+  kf_clouds_.add(std::move(kept));
   ++stats_.keyframes;
   if (cfg_.lio.use_gnss) gnss_pending_.push_back(k);
   processGnss();
   graph_->update();
   if (cfg_.lio.use_imu && cfg_.lio.imu_factors) bias_ = graph_->bias(k);
+  stats_.stage_cpu_s.keyframe += threadCpuSeconds() - cpu0;
   if (cfg_.lio.loop_closure && k > 0 && k >= last_loop_kf_ + std::size_t(cfg_.loop.every_keyframes)) searchLoop(k);
 }
 
@@ -409,6 +426,14 @@ void Lio3D::processGnss() {
 
 void Lio3D::searchLoop(std::size_t k) {
   last_loop_kf_ = k;
+  ++stats_.loop_searches;
+  auto& stage = stats_.stage_cpu_s;
+  double cpu_mark = threadCpuSeconds();
+  auto lap = [&cpu_mark](double& acc) {
+    const double now = threadCpuSeconds();
+    acc += now - cpu_mark;
+    cpu_mark = now;
+  };
   const Eigen::Isometry3d Tk = graph_->pose(k);
   double radius = cfg_.loop.search_radius_m;
   if (const auto m = graph_->marginal(k)) radius += 3.0 * std::sqrt(std::max(0.0, m->topLeftCorner<3, 3>().trace()));
@@ -422,24 +447,41 @@ void Lio3D::searchLoop(std::size_t k) {
       best = j;
     }
   }
-  if (!best) return;
-  ++stats_.loop_candidates;
-  const std::size_t j = *best;
-  // Submap of the candidate's neighbours in the candidate's frame.
-  const Eigen::Isometry3d Tj_inv = graph_->pose(j).inverse();
-  const int n = cfg_.loop.submap_keyframes;
-  odometry3d::Target3D target(cfg_.odometry.local_map.target);
-  for (long i = std::max<long>(0, long(j) - n); i <= std::min<long>(long(k) - 1, long(j) + n); ++i) {
-    if (graph_->stamp(k) - graph_->stamp(std::size_t(i)) < cfg_.loop.min_separation_s) continue;
-    const Eigen::Isometry3f T = (Tj_inv * graph_->pose(std::size_t(i))).cast<float>();
-    target.insert((T * kf_clouds_[std::size_t(i)].xyz.colwise().homogeneous()).topRows<3>());
+  if (!best) {
+    lap(stage.loop_search);
+    return;
   }
-  const Eigen::Isometry3d guess = Tj_inv * Tk;
-  const odometry3d::Registration3DResult r = loop_matcher_->align(kf_clouds_[k], target, guess);
+  lap(stage.loop_search);
+  ++stats_.loop_candidates;
+  // Submap of the candidate's neighbours in the candidate's frame; a candidate near the last one's
+  // centre reuses that submap (a revisit matches consecutive candidates: one build, not one each).
+  std::size_t j = *best;
+  const std::size_t reuse = std::size_t(cfg_.loop.submap_reuse_keyframes);
+  const std::size_t off = j > loop_submap_centre_ ? j - loop_submap_centre_ : loop_submap_centre_ - j;
+  if (loop_submap_ && reuse > 0 && off <= reuse) {
+    j = loop_submap_centre_;
+  } else {
+    const Eigen::Isometry3d Tj_inv = graph_->pose(j).inverse();
+    const int n = cfg_.loop.submap_keyframes;
+    loop_submap_.emplace(cfg_.odometry.local_map.target);
+    loop_submap_centre_ = j;
+    for (long i = std::max<long>(0, long(j) - n); i <= std::min<long>(long(k) - 1, long(j) + n); ++i) {
+      if (graph_->stamp(k) - graph_->stamp(std::size_t(i)) < cfg_.loop.min_separation_s) continue;
+      const Eigen::Isometry3f T = (Tj_inv * graph_->pose(std::size_t(i))).cast<float>();
+      loop_submap_->insert((T * kf_clouds_.get(std::size_t(i)).colwise().homogeneous()).topRows<3>());
+    }
+  }
+  const Eigen::Isometry3d guess = graph_->pose(j).inverse() * Tk;
+  Cloud3 query;
+  query.xyz = kf_clouds_.get(k);
+  if (cfg_.loop.query_voxel_m > 0) query = odometry3d::voxelDownsample(query, cfg_.loop.query_voxel_m);
+  lap(stage.loop_submap);
+  const odometry3d::Registration3DResult r = loop_matcher_->align(query, *loop_submap_, guess);
+  lap(stage.loop_align);
   LoopRecord rec;
   rec.query = k;
   rec.candidate = j;
-  rec.distance_m = best_d;
+  rec.distance_m = (graph_->pose(j).translation() - Tk.translation()).norm();
   rec.fitness_m = r.fitness_m;
   rec.overlap = r.overlap;
   rec.correction_m = (r.T_target_source.translation() - guess.translation()).norm();
@@ -460,6 +502,7 @@ void Lio3D::searchLoop(std::size_t k) {
     ++stats_.loops_rejected;
   }
   loop_records_.push_back(rec);
+  lap(stage.loop_solve);
 }
 
 void Lio3D::finish() {

@@ -42,18 +42,36 @@ mrpt::poses::CPose3D toPose(const Eigen::Isometry3d& T) {
   return mrpt::poses::CPose3D(M);
 }
 
+/// Every keyframe cloud at its pose, voxel-downsampled; in chunks (the downsampled map so far plus
+/// the next keyframes), so the whole set of keyframe clouds is never in memory at once.
 odometry3d::Cloud3 mapCloud(const Lio3D& lio, double voxel_m) {
-  odometry3d::Cloud3 all;
-  const auto& clouds = lio.keyframeClouds();
-  std::size_t n = 0;
-  for (const auto& c : clouds) n += c.size();
-  all.xyz.resize(3, static_cast<Eigen::Index>(n));
-  Eigen::Index at = 0;
+  constexpr std::size_t kChunkPoints = 2'000'000;
+  const KeyframeCloudStore& clouds = lio.keyframeClouds();
+  odometry3d::Cloud3 map;
+  std::vector<Eigen::Matrix3Xf> chunk;
+  std::size_t chunk_points = 0;
+  auto flush = [&] {
+    odometry3d::Cloud3 all;
+    all.xyz.resize(3, Eigen::Index(std::size_t(map.xyz.cols()) + chunk_points));
+    all.xyz.leftCols(map.xyz.cols()) = map.xyz;
+    Eigen::Index at = map.xyz.cols();
+    for (const auto& c : chunk) {
+      all.xyz.middleCols(at, c.cols()) = c;
+      at += c.cols();
+    }
+    chunk.clear();
+    chunk_points = 0;
+    map = odometry3d::voxelDownsample(all, voxel_m);
+  };
   for (std::size_t k = 0; k < clouds.size(); ++k) {
     const Eigen::Isometry3f T = lio.graph().pose(k).cast<float>();
-    for (Eigen::Index i = 0; i < clouds[k].xyz.cols(); ++i) all.xyz.col(at++) = T * Eigen::Vector3f(clouds[k].xyz.col(i));
+    Eigen::Matrix3Xf xyz = clouds.get(k);
+    chunk.push_back((T * xyz.colwise().homogeneous()).topRows<3>());
+    chunk_points += std::size_t(xyz.cols());
+    if (chunk_points >= kChunkPoints) flush();
   }
-  return odometry3d::voxelDownsample(all, voxel_m);
+  flush();
+  return map;
 }
 
 void writeScene3D(const std::string& path, const mrpt::maps::CSimplePointsMap& points,
@@ -81,11 +99,11 @@ void writeScene3D(const std::string& path, const mrpt::maps::CSimplePointsMap& p
 
 void writeSimpleMap3D(const std::string& path, const Lio3D& lio) {
   mrpt::maps::CSimpleMap map;
-  const auto& clouds = lio.keyframeClouds();
+  const KeyframeCloudStore& clouds = lio.keyframeClouds();
   for (std::size_t k = 0; k < clouds.size(); ++k) {
     auto pts = mrpt::maps::CSimplePointsMap::Create();
-    for (Eigen::Index i = 0; i < clouds[k].xyz.cols(); ++i)
-      pts->insertPointFast(clouds[k].xyz(0, i), clouds[k].xyz(1, i), clouds[k].xyz(2, i));
+    const Eigen::Matrix3Xf xyz = clouds.get(k);
+    for (Eigen::Index i = 0; i < xyz.cols(); ++i) pts->insertPointFast(xyz(0, i), xyz(1, i), xyz(2, i));
     auto obs = mrpt::obs::CObservationPointCloud::Create();
     obs->pointcloud = pts;
     obs->sensorLabel = "keyframe_cloud";

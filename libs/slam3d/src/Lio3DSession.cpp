@@ -143,6 +143,9 @@ common::Json Lio3DSession::report(const slam::RunInfo& info) const {
   j["wheel_factors"] = s.wheel_factors;
   j["keyframe_cloud_points"] = s.keyframe_cloud_points;
   j["keyframe_cloud_mib"] = double(s.keyframe_cloud_points) * 3.0 * sizeof(float) / (1024.0 * 1024.0);
+  j["keyframe_cloud_mib_in_memory"] =
+      double(lio_.keyframeClouds().pointsInMemory()) * 3.0 * sizeof(float) / (1024.0 * 1024.0);
+  j["keyframe_cloud_mib_spilled"] = double(lio_.keyframeClouds().spilledBytes()) / (1024.0 * 1024.0);
   common::Json term = common::Json::object();
   for (const auto& [name, n] : s.terminations) term[name] = n;
   j["registration_terminations"] = term;
@@ -173,6 +176,22 @@ common::Json Lio3DSession::report(const slam::RunInfo& info) const {
   j["sweep_seconds_max"] = s.sweep_seconds_max;
   j["sweep_cpu_seconds_mean"] = s.sweeps ? s.sweep_cpu_seconds_sum / double(s.sweeps) : 0.0;
   j["sweep_cpu_seconds_p95"] = s.sweepSecondsQuantile(0.95);
+  {  // where the per-sweep CPU goes: mean ms per sweep by stage
+    const double n = s.sweeps ? double(s.sweeps) : 1.0;
+    const Lio3DStageTimes& t = s.stage_cpu_s;
+    common::Json st = common::Json::object();
+    st["deskew"] = 1e3 * t.deskew / n;
+    st["preprocess"] = 1e3 * t.preprocess / n;
+    st["registration"] = 1e3 * t.registration / n;
+    st["keyframe_graph"] = 1e3 * t.keyframe / n;
+    st["loop_search"] = 1e3 * t.loop_search / n;
+    st["loop_submap"] = 1e3 * t.loop_submap / n;
+    st["loop_align"] = 1e3 * t.loop_align / n;
+    st["loop_solve"] = 1e3 * t.loop_solve / n;
+    st["other"] = 1e3 * t.other / n;
+    j["stage_cpu_ms_per_sweep"] = st;
+  }
+  j["loop_searches"] = s.loop_searches;
   // Memory over the run: first / middle / last sample (flat keys for scripts) and every sample.
   common::Json mem = common::Json::array();
   for (const auto& m : memory_) {

@@ -23,12 +23,21 @@
 #include "slamnav/odometry3d/Deskew.h"
 #include "slamnav/odometry3d/LidarOdometry3D.h"
 #include "slamnav/slam3d/ImuBuffer.h"
+#include "slamnav/slam3d/KeyframeCloudStore.h"
 #include "slamnav/slam3d/KeyframeGraph3D.h"
 #include "slamnav/slam3d/KeyframeSelector3D.h"
 #include "slamnav/slam3d/Lio3DConfig.h"
 #include "slamnav/slam3d/WheelOdometryBuffer.h"
 
 namespace slamnav::slam3d {
+
+/// CPU seconds of the processing thread per stage of the per-sweep step, summed over the run.
+struct Lio3DStageTimes {
+  double deskew = 0, preprocess = 0, registration = 0;  ///< registration: odometry3d update incl. local-map insertion
+  double keyframe = 0;                                  ///< keyframe bookkeeping, graph factors, incremental solve, GNSS
+  double loop_search = 0, loop_submap = 0, loop_align = 0, loop_solve = 0;  ///< candidates, target build, match, solve
+  double other = 0;                                     ///< the rest of the sweep (degeneracy, velocity, trajectory)
+};
 
 struct Lio3DStats {
   std::size_t sweeps = 0, keyframes = 0, registration_failures = 0, degenerate = 0;
@@ -42,6 +51,8 @@ struct Lio3DStats {
   std::string static_init = "not run";  ///< StaticInitStatus name, or "no imu"
   double sweep_seconds_sum = 0, sweep_seconds_max = 0;  ///< wall time
   double sweep_cpu_seconds_sum = 0;  ///< CPU time of the processing thread (what a loaded machine does not inflate)
+  Lio3DStageTimes stage_cpu_s;       ///< the same CPU time split by stage
+  std::size_t loop_searches = 0;     ///< keyframes that looked for a loop (gated ones excluded)
   /// Per-sweep CPU time histogram, 0.5 ms bins (the last one: everything above 2 s): bounded memory.
   std::vector<std::uint32_t> sweep_ms_histogram = std::vector<std::uint32_t>(4001, 0);
   double sweepSecondsQuantile(double q) const;
@@ -104,8 +115,8 @@ class Lio3D {
   /// One pose per sweep from the current (after finish(): final) keyframe poses.
   std::vector<TrajectoryPose> trajectory() const;
   std::vector<TrajectoryPose> keyframePoses() const;
-  /// Keyframe clouds (base frame, preprocessed) for maps.
-  const std::vector<odometry3d::Cloud3>& keyframeClouds() const { return kf_clouds_; }
+  /// Keyframe clouds (base frame, preprocessed, xyz) for maps: older ones read back from the spill file.
+  const KeyframeCloudStore& keyframeClouds() const { return kf_clouds_; }
   const KeyframeGraph3D& graph() const { return *graph_; }
   const Lio3DStats& stats() const { return stats_; }
   const std::vector<LoopRecord>& loops() const { return loop_records_; }
@@ -148,7 +159,10 @@ class Lio3D {
   std::vector<SweepDegeneracy> degeneracy_;
   WheelOdometryBuffer wheel_;
   // Keyframes
-  std::vector<odometry3d::Cloud3> kf_clouds_;
+  KeyframeCloudStore kf_clouds_;
+  // The last loop candidate submap (in its centre keyframe's frame), reused for nearby candidates.
+  std::optional<odometry3d::Target3D> loop_submap_;
+  std::size_t loop_submap_centre_ = 0;
   std::vector<Eigen::Isometry3d> kf_T_odom_;
   struct SweepRef {
     double stamp_s;

@@ -38,6 +38,9 @@ struct Lio3DParams {
   std::string register_at = "mid";
   /// Keyframe clouds kept for loops and maps: xyz only, voxel-downsampled to this (0 = as preprocessed).
   double keyframe_voxel_m = 0.0;
+  /// The most recent keyframe clouds kept in memory; older ones go to an append-only temporary file
+  /// ($TMPDIR, unlinked) and are read back for loop verification and the maps (0 = all in memory).
+  int keyframe_clouds_in_memory = 30;
   double init_static_s = 1.0;   ///< IMU samples from the start used for static initialisation
   double map_voxel_m = 0.3;     ///< voxel of the written map.ply / map.pcd
 
@@ -71,6 +74,10 @@ struct Lio3DParams {
             config::Choices{{"mid", "start"}});
     v.field("keyframe_voxel_m", keyframe_voxel_m,
             "voxel of the kept keyframe clouds (xyz only; 0 = as preprocessed)", config::nonNegative());
+    v.field("keyframe_clouds_in_memory", keyframe_clouds_in_memory,
+            "most recent keyframe clouds kept in memory, older ones in a temporary file read back for loops and maps "
+            "(0 = all in memory)",
+            config::between(0, 1000000));
     v.field("init_static_s", init_static_s, "IMU window for static initialisation", config::positive());
     v.field("map_voxel_m", map_voxel_m, "voxel of the written point map", config::positive());
   }
@@ -164,6 +171,11 @@ struct Loop3DParams {
   double min_separation_s = 30.0;    ///< a candidate is this much older than the query
   int every_keyframes = 2;           ///< search from every n-th keyframe
   int submap_keyframes = 10;         ///< keyframes either side of the candidate in its submap
+  /// The last candidate submap (its target) is reused while the new candidate lies within this many
+  /// keyframes of its centre; the loop edge then ties the query to that centre (0 = rebuild every time).
+  int submap_reuse_keyframes = 5;
+  /// The query keyframe cloud is voxel-downsampled to this for verification (0 = as kept).
+  double query_voxel_m = 1.0;
   double max_fitness_m = 0.3;        ///< accept: RMS inlier distance below
   double min_overlap = 0.4;          ///< accept: fraction of points with a neighbour
   double max_correction_m = 15.0;    ///< accept: the loop moves the query less than this
@@ -183,6 +195,12 @@ struct Loop3DParams {
     v.field("every_keyframes", every_keyframes, "search from every n-th keyframe", config::atLeast(1));
     v.field("submap_keyframes", submap_keyframes, "keyframes either side in a candidate submap",
             config::between(0, 100));
+    v.field("submap_reuse_keyframes", submap_reuse_keyframes,
+            "reuse the last candidate submap while the candidate is within this many keyframes of its centre "
+            "(0 = rebuild every time)",
+            config::between(0, 100));
+    v.field("query_voxel_m", query_voxel_m, "voxel of the query keyframe cloud in verification (0 = as kept)",
+            config::nonNegative());
     v.field("max_fitness_m", max_fitness_m, "accept below this RMS inlier distance", config::positive());
     v.field("min_overlap", min_overlap, "accept above this overlap", config::between(0, 1));
     v.field("max_correction_m", max_correction_m, "reject loops that move the query more", config::positive());
