@@ -89,7 +89,8 @@ struct Contender {
 /// The incremental contenders, in table order; the first is the default the ratios refer to.
 std::vector<Contender> contenders() {
   const backend::IncrementalParams d;
-  backend::IncrementalParams column = d, budget = d, full = d;
+  backend::IncrementalParams column = d, budget = d, full = d, wildfire = d;
+  wildfire.wildfire_threshold = 1e-3;
   column.factorization = "column";
   budget.max_update_columns = 200;
   full.factorization = "full";
@@ -107,6 +108,7 @@ std::vector<Contender> contenders() {
     return {{std::string("try ") + x, t}};
   }
   return {{"partial (defaults)", d},
+          {"partial, wildfire_threshold=0.001", wildfire},
           {"partial, max_update_columns=200", budget},
           {"column partial (session 3)", column},
           {"full", full}};
@@ -137,6 +139,7 @@ ReplayRow replayFile(const std::string& path, int batch_every, double cap_s) {
                  r.cliques / std::max<double>(1, r.solves));
     if (std::getenv("BENCH_PARTIAL_ONLY")) break;
   }
+  if (std::getenv("BENCH_PARTIAL_ONLY")) return row;  // profiling: the first contender only
   std::fprintf(stderr, "%s: batch LM every %d updates...\n", row.name.c_str(), batch_every);
   row.contenders.push_back(bench::replayBatchEvery(file.graph, batch_every, cap_s));
   return row;
@@ -151,29 +154,34 @@ std::string fmt(const char* f, double v) {
 std::string table(const std::vector<Row>& rows, double cap, const std::string& cmd) {
   std::ostringstream o;
   o << "## Pose-graph back end (libs/backend) vs Ceres 2.1 and MRPT levmarq\n\n"
-    << "Reproduce: `" << cmd << "` (Release build, single thread: OMP_NUM_THREADS=1, Ceres num_threads=1).\n"
+    << "Reproduce: `" << cmd << "` (Release build, single thread: OMP_NUM_THREADS=1, Ceres num_threads=1; the "
+       "whole bench, this table and the incremental replay below, takes about 15 min on the idle machine, most of it "
+       "the replay contenders that run into their cap). This table only, keeping the incremental part as it is: `BENCH_BATCH_ONLY=1 "
+    << cmd << "` (about 3 min idle: Ceres on torus3D alone takes 30 s per run).\n"
     << "χ² = Σ eᵀΩe, e = [R_aᵀ(t_b − t_a) − t_ab ; rotation error] (2·vec(q) in 3D), the same function for all "
        "solvers. Ours: ini/optimize.ini defaults (initialization=auto: the file's guess when it is already within "
-       "the noise, else chordal — column 'init'; LM λ₀=1e-9; eigen_ldlt in 2D, CHOLMOD in 3D). Ceres: LM, SPARSE_NORMAL_CHOLESKY (SuiteSparse), autodiff, default tolerances, 100 "
+       "the noise, else chordal — column 'init'; LM λ₀=1e-9; H laid out once in a block-level AMD order, Eigen simplicial LDLᵀ on it as given in 2D, CHOLMOD supernodal in 3D; 'it' = steps, '(f)' = numeric factorisations: the last step near the optimum is a chord step on the previous factorisation). Ceres: LM, SPARSE_NORMAL_CHOLESKY (SuiteSparse), autodiff, default tolerances, 100 "
        "iterations, from the file's guess; 'Ceres+chordal' starts Ceres from our chordal guess. Times include "
-       "initialisation and problem set-up. MRPT: optimize_graph_spa_levmarq, 100 iterations, cap "
+       "initialisation and problem set-up. MRPT: optimize_graph_spa_levmarq (its default parameters, max_iterations = 100; 'MRPT it' = its num_iters), from the file's guess, cap "
     << fmt("%.0f", cap)
-    << " s. Times for ours and Ceres are the best of 3 runs (1 run when Ceres takes > 5 s); MRPT runs in a "
+    << " s; its time is that one call on a CNetworkOfPoses2DInf already built (graph conversion and process start "
+       "not counted), while ours includes the initialisation choice (χ² of the file's guess, chordal when used), building "
+       "H's pattern and ordering, and the final χ²: the scope is the same or wider for us. Times for ours and Ceres are the best of 3 runs (1 run when Ceres takes > 5 s); MRPT runs in a "
        "child process, best of 3 when one run takes < 5 s (else once). MRPT/ours compares wall times even though "
        "MRPT stops at a higher χ². The machine is shared with other jobs: times compare within one run.\n\n"
     << "| file | poses / edges | init | ours χ² | it | s | Ceres χ² | it | s | χ² ours/Ceres | time ours/Ceres | "
-       "Ceres+chordal χ² | s | MRPT χ² | MRPT s | MRPT/ours time |\n"
-    << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "Ceres+chordal χ² | s | MRPT χ² | MRPT it | MRPT s | MRPT/ours time |\n"
+    << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Row& r : rows) {
     const auto& u = r.ours.result;
     o << "| " << r.name << " | " << r.poses << " / " << r.edges << " | " << r.ours.initialization << " | " << fmt("%.4f", u.final_chi2) << " | "
-      << u.iterations << " | " << fmt("%.3f", u.seconds) << " | " << fmt("%.4f", r.ceres_chi2) << " | "
+      << u.iterations << " (" << u.factorizations << ") | " << fmt("%.3f", u.seconds) << " | " << fmt("%.4f", r.ceres_chi2) << " | "
       << r.ceres.iterations << " | " << fmt("%.3f", r.ceres.seconds) << " | "
       << fmt("%.6f", u.final_chi2 / r.ceres_chi2) << " | " << fmt("%.3f", u.seconds / r.ceres.seconds) << " | "
       << fmt("%.4f", r.ceres_chordal_chi2) << " | " << fmt("%.3f", r.ceres_chordal.seconds) << " | ";
-    if (!r.planar) o << "— | — | — |\n";
-    else if (!r.mrpt.finished) o << "— | > " << fmt("%.0f", cap) << " | > " << fmt("%.0f", cap / u.seconds) << "× |\n";
-    else o << fmt("%.4f", r.mrpt_chi2) << " | " << fmt("%.3f", r.mrpt.seconds) << " | "
+    if (!r.planar) o << "— | — | — | — |\n";
+    else if (!r.mrpt.finished) o << "— | — | > " << fmt("%.0f", cap) << " | > " << fmt("%.0f", cap / u.seconds) << "× |\n";
+    else o << fmt("%.4f", r.mrpt_chi2) << " | " << r.mrpt.iterations << " | " << fmt("%.3f", r.mrpt.seconds) << " | "
            << fmt("%.1f", r.mrpt.seconds / u.seconds) << "× |\n";
   }
   return o.str();
@@ -196,6 +204,8 @@ std::string replayTable(const std::vector<ReplayRow>& rows, int batch_every, dou
     << " (GTSAM's default), and the periodic full re-linearisation spread over " << d.full_relinearize_every
     << " solving updates (a slice of n/" << d.full_relinearize_every << " variables each, those whose Δ exceeds "
        "a tenth of relinearize_threshold). "
+       "'wildfire_threshold=0.001' = the same with GTSAM's default wildfire threshold (back-substitution and χ² "
+       "bookkeeping stop at 1 mm / 1 mrad changes instead of 0.1). "
        "'max_update_columns=200' = re-linearisations that would re-eliminate more than 200 columns wait for the "
        "next solve (the new factors' own columns are never deferred); 'column partial (session 3)' = "
        "factorization=column, last session's default: left-looking per block column re-elimination of the "
