@@ -18,7 +18,17 @@ Eigen::Matrix3d quaternionRightJacobian(const Eigen::Quaterniond& q) {
 
 RelativePoseFactor2::RelativePoseFactor2(Key a, Key b, const Eigen::Vector3d& T_a_b,
                                          const Eigen::Matrix3d& information, FactorRole role)
-    : Factor({a, b}, information, role), T_a_b_(T_a_b) {}
+    : Factor({a, b}, information, role), T_a_b_(T_a_b), omega_(information) {}
+
+double RelativePoseFactor2::chi2(const VariableRefs& v) const {
+  const Eigen::Vector3d& a = v[0]->se2;
+  const Eigen::Vector3d& b = v[1]->se2;
+  const double c = std::cos(a.z()), s = std::sin(a.z());
+  const Eigen::Vector2d d = b.head<2>() - a.head<2>();
+  const Eigen::Vector3d r(c * d.x() + s * d.y() - T_a_b_.x(), -s * d.x() + c * d.y() - T_a_b_.y(),
+                          common::wrapAngle(b.z() - a.z() - T_a_b_.z()));
+  return r.dot(omega_ * r);
+}
 
 Residual RelativePoseFactor2::residual(const VariableRefs& v) const {
   const Eigen::Vector3d& a = v[0]->se2;

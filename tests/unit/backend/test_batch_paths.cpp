@@ -171,3 +171,23 @@ TEST(Optimizer, ExplicitInitialValuesEqualSettingThemOnTheGraph) {
 
 }  // namespace
 }  // namespace slamnav::backend
+
+namespace slamnav::backend {
+namespace {
+
+TEST(Factors, FixedSizeChi2OfARelativePoseEqualsTheResidualForm) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-4.0, 4.0);
+  Eigen::Matrix3d info;
+  info << 50, 3, -2, 3, 40, 1, -2, 1, 300;
+  for (int i = 0; i < 50; ++i) {
+    const RelativePoseFactor2 f(Key(0), Key(1), Eigen::Vector3d(u(rng), u(rng), u(rng)), info, FactorRole::Odometry);
+    const Variable a = Variable::makeSe2(Key(0), u(rng), u(rng), u(rng)), b = Variable::makeSe2(Key(1), u(rng), u(rng), u(rng));
+    const VariableRefs refs{&a, &b};
+    const Residual r = f.residual(refs);
+    EXPECT_NEAR(f.chi2(refs), r.dot(info * r), 1e-9 * (1 + r.dot(info * r)));
+  }
+}
+
+}  // namespace
+}  // namespace slamnav::backend

@@ -54,9 +54,8 @@ class Factor {
   virtual Residual residual(const VariableRefs& vars) const = 0;
   virtual void linearize(const VariableRefs& vars, Linearization& out) const = 0;
 
-  double chi2(const VariableRefs& vars) const {
-    return quadraticForm(information_, residual(vars));
-  }
+  /// rᵀΩr at `vars`; factors may override it with a fixed-size evaluation (same value).
+  virtual double chi2(const VariableRefs& vars) const { return quadraticForm(information_, residual(vars)); }
 
  private:
   std::vector<Key> keys_;

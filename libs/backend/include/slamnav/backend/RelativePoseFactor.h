@@ -19,9 +19,11 @@ class RelativePoseFactor2 : public Factor {
   VariableKind expectedKind(std::size_t) const override { return VariableKind::Se2; }
   Residual residual(const VariableRefs& vars) const override;
   void linearize(const VariableRefs& vars, Linearization& out) const override;
+  double chi2(const VariableRefs& vars) const override;
 
  private:
   Eigen::Vector3d T_a_b_;
+  Eigen::Matrix3d omega_;  ///< information() as a fixed-size matrix (the χ² hot path)
 };
 
 class RelativePoseFactor3 : public Factor {
