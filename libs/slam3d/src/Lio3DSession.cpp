@@ -33,7 +33,8 @@ double currentRssMiB() {
 void Lio3DSession::sampleMemory() {
   const std::size_t n = lio_.stats().sweeps;
   if (!memory_.empty() && memory_.back().sweep == n) return;
-  memory_.push_back({n, lio_.localMapPoints(), lio_.stats().keyframes, currentRssMiB()});
+  memory_.push_back({n, lio_.localMapPoints(), lio_.stats().keyframes, currentRssMiB(),
+                     double(lio_.keyframeClouds().pointsInMemory()) * 3.0 * sizeof(float) / (1024.0 * 1024.0)});
 }
 
 Lio3DSession::Lio3DSession(const Lio3DConfig& cfg, const io::IngestParams&, std::string out_dir)
@@ -200,6 +201,7 @@ common::Json Lio3DSession::report(const slam::RunInfo& info) const {
     o["local_map_points"] = m.local_map_points;
     o["keyframes"] = m.keyframes;
     o["rss_mib"] = m.rss_mib;
+    o["keyframe_cloud_mib_in_memory"] = m.keyframe_cloud_mib_in_memory;
     mem.push(o);
   }
   j["memory_samples"] = mem;
@@ -209,6 +211,7 @@ common::Json Lio3DSession::report(const slam::RunInfo& info) const {
     for (int i = 0; i < 3; ++i) {
       j[std::string("local_map_points_") + name[i]] = at[i]->local_map_points;
       j[std::string("rss_mib_") + name[i]] = at[i]->rss_mib;
+      j[std::string("keyframes_") + name[i]] = at[i]->keyframes;
     }
   }
   j["seconds"] = info.seconds;

@@ -40,7 +40,7 @@ class Lio3DSession : public slam::MapSession {
   /// Memory over the run, every kMemorySampleSweeps processed sweeps (and at the end).
   struct MemorySample {
     std::size_t sweep, local_map_points, keyframes;
-    double rss_mib;
+    double rss_mib, keyframe_cloud_mib_in_memory;
   };
   void sampleMemory();
   std::vector<MemorySample> memory_;
