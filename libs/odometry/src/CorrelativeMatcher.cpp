@@ -44,8 +44,14 @@ RotatedScans rotate(const Points2& src, const LikelihoodGrid& grid, const common
 }
 
 float score(const LikelihoodGrid& g, const std::vector<Eigen::Vector2i>& cells, int h, int dx, int dy) {
+  // Same sum, same order as summing g.at(h, ...) over the cells.
+  const float* level = g.level(h);
+  const unsigned W = unsigned(g.width()), H = unsigned(g.height());
   float s = 0.f;
-  for (const auto& c : cells) s += g.at(h, c.x() + dx, c.y() + dy);
+  for (const auto& c : cells) {
+    const unsigned ix = unsigned(c.x() + dx), iy = unsigned(c.y() + dy);
+    s += (ix < W && iy < H) ? level[std::size_t(iy) * W + ix] : 0.f;
+  }
   return s / float(cells.size());
 }
 
@@ -57,24 +63,27 @@ struct Search {
   std::size_t nodes = 0;
 
   // Depth-first, best child first; prune whatever cannot beat the best leaf.
-  void branch(std::vector<Candidate> cands, int h) {
-    std::sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
-    for (const Candidate& c : cands) {
+  // (std::sort over the same sequence as before: same order among ties.)
+  void branch(Candidate* cands, std::size_t n, int h) {
+    std::sort(cands, cands + n, [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+    for (std::size_t i = 0; i < n; ++i) {
+      const Candidate& c = cands[i];
       if (c.score <= best.score) return;
       if (h == 0) {
         best = c;
         continue;
       }
       const int s = 1 << (h - 1);
-      std::vector<Candidate> kids;
+      Candidate kids[4];
+      std::size_t nk = 0;
       for (int oy : {0, s})
         for (int ox : {0, s}) {
           const int dx = c.dx + ox, dy = c.dy + oy;
           if (dx > window || dy > window) continue;
-          kids.push_back({c.angle, dx, dy, score(grid, scans.cells[std::size_t(c.angle)], h - 1, dx, dy)});
+          kids[nk++] = {c.angle, dx, dy, score(grid, scans.cells[std::size_t(c.angle)], h - 1, dx, dy)};
           ++nodes;
         }
-      branch(std::move(kids), h - 1);
+      branch(kids, nk, h - 1);
     }
   }
 };
@@ -102,7 +111,7 @@ WideSearchResult CorrelativeMatcher::search(const Points2& source, const Likelih
     for (int dy = -w; dy <= w; dy += step)
       for (int dx = -w; dx <= w; dx += step) roots.push_back({a, dx, dy, score(grid, scans.cells[std::size_t(a)], top, dx, dy)});
   s.nodes = roots.size();
-  s.branch(std::move(roots), top);
+  s.branch(roots.data(), roots.size(), top);
   out.nodes = s.nodes;
   out.found = s.best.score > params_.min_score;
   if (!out.found) return out;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace slamnav::odometry {
 
@@ -22,7 +23,14 @@ LikelihoodGrid::LikelihoodGrid(const Points2& points, double resolution_m, doubl
   res_ = std::max(res_, std::sqrt(area / kMaxCells));
   width_ = int(std::ceil((hi.x() - lo.x() + 2 * margin_m) / res_)) + 1;
   height_ = int(std::ceil((hi.y() - lo.y() + 2 * margin_m) / res_)) + 1;
-  std::vector<float> base(std::size_t(width_) * std::size_t(height_), 0.f);
+  levels_ = std::max(levels, 1);
+  plane_ = std::size_t(width_) * std::size_t(height_);
+  const std::size_t W = std::size_t(width_);
+  // One uninitialised block for every level: only the base needs zeros (the
+  // other levels are written in full below).
+  data_ = std::shared_ptr<float[]>(new float[plane_ * std::size_t(levels_)]);
+  float* base = data_.get();
+  std::fill_n(base, plane_, 0.f);
   // Stamp a Gaussian around every point, keeping the maximum (nearest point).
   const int r = int(std::ceil(3 * sigma_m / res_));
   std::vector<float> kernel(std::size_t((2 * r + 1) * (2 * r + 1)));
@@ -36,37 +44,31 @@ LikelihoodGrid::LikelihoodGrid(const Points2& points, double resolution_m, doubl
     const int x0 = std::max(c.x() - r, 0), x1 = std::min(c.x() + r, width_ - 1);
     const int y0 = std::max(c.y() - r, 0), y1 = std::min(c.y() + r, height_ - 1);
     for (int y = y0; y <= y1; ++y) {
-      float* row = base.data() + std::size_t(y) * std::size_t(width_);
+      float* row = base + std::size_t(y) * W;
       const float* kr = kernel.data() + std::size_t((y - c.y() + r) * k);  // kernel row; column x - c.x() + r
       for (int x = x0; x <= x1; ++x) row[x] = std::max(row[x], kr[x - c.x() + r]);
     }
   }
-  pyramid_.push_back(std::move(base));
   // Level h from h-1: the max of four blocks of 2^(h-1) cells, as two
-  // separable passes (along x, then along y; same values).
-  const std::size_t W = std::size_t(width_);
-  std::vector<float> tmp(pyramid_.back().size());
-  for (int h = 1; h < levels; ++h) {
-    const std::vector<float>& prev = pyramid_.back();
+  // separable passes (along x into level h, then along y in place: row y reads
+  // row y + s, not yet overwritten; same values).
+  for (int h = 1; h < levels_; ++h) {
+    const float* prev = data_.get() + std::size_t(h - 1) * plane_;
+    float* cur = data_.get() + std::size_t(h) * plane_;
     const int s = 1 << (h - 1);
+    const int n = std::max(width_ - s, 0);
     for (int y = 0; y < height_; ++y) {
-      const float* in = prev.data() + std::size_t(y) * W;
-      float* out = tmp.data() + std::size_t(y) * W;
-      const int n = std::max(width_ - s, 0);
+      const float* in = prev + std::size_t(y) * W;
+      float* out = cur + std::size_t(y) * W;
       for (int x = 0; x < n; ++x) out[x] = std::max(in[x], in[x + s]);
       for (int x = n; x < width_; ++x) out[x] = in[x];
     }
-    std::vector<float> next(prev.size());
     const int m = std::max(height_ - s, 0);
     for (int y = 0; y < m; ++y) {
-      const float* a = tmp.data() + std::size_t(y) * W;
-      const float* b = tmp.data() + std::size_t(y + s) * W;
-      float* out = next.data() + std::size_t(y) * W;
-      for (std::size_t x = 0; x < W; ++x) out[x] = std::max(a[x], b[x]);
+      float* a = cur + std::size_t(y) * W;
+      const float* b = cur + std::size_t(y + s) * W;
+      for (std::size_t x = 0; x < W; ++x) a[x] = std::max(a[x], b[x]);
     }
-    for (int y = m; y < height_; ++y)
-      std::copy_n(tmp.data() + std::size_t(y) * W, W, next.data() + std::size_t(y) * W);
-    pyramid_.push_back(std::move(next));
   }
 }
 

@@ -3,37 +3,13 @@
 #include <Eigen/Eigenvalues>
 #include <cassert>
 #include <cmath>
-#include <nanoflann.hpp>
+#include <cstdint>
+
+#include "PointGrid2D.h"
 
 namespace slamnav::odometry {
 
 namespace {
-struct CloudAdaptor {
-  const Points2* pts;
-  std::size_t kdtree_get_point_count() const { return pts->size(); }
-  double kdtree_get_pt(std::size_t i, std::size_t d) const { return (*pts)[i][int(d)]; }
-  template <class B>
-  bool kdtree_get_bbox(B&) const { return false; }
-};
-// Nearest point within a radius: the search starts with the radius as its
-// bound, so subtrees farther than it are never visited (a plain 1-NN result
-// set starts unbounded and explores far more when nothing is close).
-struct NearestWithin {
-  double worst;
-  std::size_t index = 0;
-  bool found = false;
-  explicit NearestWithin(double radius2) : worst(radius2) {}
-  std::size_t size() const { return found ? 1 : 0; }
-  bool full() const { return true; }
-  bool addPoint(double d2, std::size_t i) {
-    if (d2 < worst) worst = d2, index = i, found = true;
-    return true;
-  }
-  double worstDist() const { return worst; }
-};
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, CloudAdaptor>,
-                                                   CloudAdaptor, 2, std::size_t>;
-
 // Normal of a neighbourhood: the eigenvector of the smallest covariance
 // eigenvalue, accepted when the points spread along a line (ratio test).
 Eigen::Vector2d pcaNormal(const Points2& pts, const std::vector<std::size_t>& idx, std::size_t n) {
@@ -53,18 +29,19 @@ Eigen::Vector2d pcaNormal(const Points2& pts, const std::vector<std::size_t>& id
 }
 }  // namespace
 
+// Cell of the grid index: any value gives the same neighbours; this one suits
+// 5 cm voxels, pairing distances of 0.15-2 m and 0.5 m normal neighbourhoods.
+constexpr double kIndexCellM = 0.2;
+
 struct MatchTarget::Tree {
-  CloudAdaptor adaptor;
-  KdTree index;
-  explicit Tree(const Points2* p) : adaptor{p}, index(2, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10)) {
-    index.buildIndex();
-  }
+  detail::PointGrid2D grid;
+  explicit Tree(const Points2& p) : grid(p, kIndexCellM) {}
 };
 
 MatchTarget::MatchTarget(Points2 points, double normal_radius_m, int normal_neighbours)
     : points_(std::move(points)), normals_(points_.size(), Eigen::Vector2d::Zero()) {
   if (points_.empty()) return;
-  tree_ = std::make_unique<Tree>(&points_);
+  tree_ = std::make_unique<Tree>(points_);
   computeNormals(normal_radius_m, normal_neighbours, false);
 }
 
@@ -73,23 +50,21 @@ MatchTarget::MatchTarget(Points2 points, std::vector<Eigen::Vector2d> normals, d
     : points_(std::move(points)), normals_(std::move(normals)) {
   assert(normals_.size() == points_.size());
   if (points_.empty()) return;
-  tree_ = std::make_unique<Tree>(&points_);
+  tree_ = std::make_unique<Tree>(points_);
   computeNormals(normal_radius_m, normal_neighbours, true);
 }
 
 void MatchTarget::computeNormals(double normal_radius_m, int normal_neighbours, bool only_nan) {
   const std::size_t k = std::min<std::size_t>(std::max(normal_neighbours, 3), points_.size());
   std::vector<std::size_t> idx(k);
+  std::vector<std::uint32_t> idx32(k);
   std::vector<double> d2(k);
-  const double r2 = normal_radius_m * normal_radius_m;
+  // k nearest within the radius (a point exactly at it included), nearest first.
+  const double bound2 = std::nextafter(normal_radius_m * normal_radius_m, 1e300);
   for (std::size_t i = 0; i < points_.size(); ++i) {
     if (only_nan && !normals_[i].hasNaN()) continue;
-    // k nearest within the radius: the bound prunes the search from the start.
-    nanoflann::KNNResultSet<double, std::size_t> rs(k);
-    rs.init(idx.data(), d2.data());
-    d2[k - 1] = std::nextafter(r2, 1e300);
-    tree_->index.findNeighbors(rs, points_[i].data(), nanoflann::SearchParams(32, 0, true));
-    const std::size_t n = rs.size();
+    const std::size_t n = tree_->grid.knn(points_[i].x(), points_[i].y(), k, bound2, idx32.data(), d2.data());
+    for (std::size_t j = 0; j < n; ++j) idx[j] = idx32[j];
     normals_[i] = pcaNormal(points_, idx, n);
   }
 }
@@ -99,10 +74,11 @@ MatchTarget::~MatchTarget() = default;
 std::optional<Neighbour> MatchTarget::nearest(const Eigen::Vector2d& q, double max_distance_m) const {
   if (!tree_) return std::nullopt;
   // Just beyond the radius so that a point exactly at it still pairs.
-  NearestWithin rs(std::nextafter(max_distance_m * max_distance_m, 1e300));
-  tree_->index.findNeighbors(rs, q.data(), nanoflann::SearchParams(32, 0, false));
-  if (!rs.found) return std::nullopt;
-  return Neighbour{rs.index, rs.worst};
+  std::uint32_t i = 0;
+  double d2 = 0;
+  if (!tree_->grid.nearest(q.x(), q.y(), std::nextafter(max_distance_m * max_distance_m, 1e300), i, d2))
+    return std::nullopt;
+  return Neighbour{i, d2};
 }
 
 const NdtGrid& MatchTarget::ndtGrid(double cell_m) const {

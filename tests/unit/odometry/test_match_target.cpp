@@ -3,12 +3,18 @@
 // neighbours within normal_radius_m only.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
+#include <nanoflann.hpp>
+#include <optional>
 #include <random>
 
+#include "CarmenLog.h"
 #include "slamnav/odometry/MatchTarget.h"
+#include "slamnav/odometry/ScanPreprocessor.h"
 
 using namespace slamnav::odometry;
+using namespace slamnav::odometry::test;
 
 namespace {
 Points2 randomCloud(std::size_t n, unsigned seed) {
@@ -72,4 +78,132 @@ TEST(MatchTarget, NormalsUseOnlyNeighboursWithinTheRadius) {
   // Their nearest neighbours lie beyond the radius: no normal, not a wrong one.
   EXPECT_FALSE(target.hasNormal(101));
   EXPECT_FALSE(target.hasNormal(102));
+}
+
+// The grid index must answer exactly like the k-d tree it replaced (nanoflann,
+// leaf size 10, radius-bounded): same nearest point, same squared distance bit
+// for bit, same normals, on a real map (40 merged Intel scans at the ground
+// truth, voxel 5 cm: walls, clutter, far returns) and on queries off the map.
+namespace {
+struct Cloud {
+  const Points2* pts;
+  std::size_t kdtree_get_point_count() const { return pts->size(); }
+  double kdtree_get_pt(std::size_t i, std::size_t d) const { return (*pts)[i][int(d)]; }
+  template <class B>
+  bool kdtree_get_bbox(B&) const { return false; }
+};
+using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 2, std::size_t>;
+
+Points2 intelMap() {
+  const std::string dir = std::string(SLAMNAV_SHARED_DATASETS) + "/carmen/";
+  const auto scans = readFlaser(dir + "intel.log.gz", 40);
+  const auto gt = readTum(dir + "intel.gt.tum");
+  Points2 all;
+  for (const auto& s : scans) {
+    const slamnav::common::Pose2 T = gt.at(s.stamp_s);
+    for (const auto& p : preprocessScan(toPolar(s), PreprocessParams{})) all.push_back(T * p);
+  }
+  return voxelDownsample(all, 0.05);
+}
+
+// The normal MatchTarget computed before the grid index: PCA of the k nearest
+// within the radius, from nanoflann.
+Eigen::Vector2d referenceNormal(const Points2& pts, const Tree& tree, std::size_t i, double radius_m, std::size_t k) {
+  std::vector<std::size_t> idx(k);
+  std::vector<double> d2(k);
+  nanoflann::KNNResultSet<double, std::size_t> rs(k);
+  rs.init(idx.data(), d2.data());
+  d2[k - 1] = std::nextafter(radius_m * radius_m, 1e300);
+  tree.findNeighbors(rs, pts[i].data(), nanoflann::SearchParams(32, 0, true));
+  const std::size_t n = rs.size();
+  if (n < 3) return Eigen::Vector2d::Zero();
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (std::size_t j = 0; j < n; ++j) mean += pts[idx[j]];
+  mean /= double(n);
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (std::size_t j = 0; j < n; ++j) {
+    const Eigen::Vector2d d = pts[idx[j]] - mean;
+    cov += d * d.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov);
+  if (es.eigenvalues()(1) <= 0 || es.eigenvalues()(0) > 0.1 * es.eigenvalues()(1)) return Eigen::Vector2d::Zero();
+  return es.eigenvectors().col(0).normalized();
+}
+}  // namespace
+
+TEST(MatchTarget, GridIndexAnswersLikeTheKdTreeOnARealMap) {
+  const Points2 pts = intelMap();
+  ASSERT_GT(pts.size(), 2000u);
+  const MatchTarget target(pts, 0.5);
+  const Cloud cloud{&pts};
+  Tree tree(2, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  tree.buildIndex();
+  std::size_t normals = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Eigen::Vector2d ref = referenceNormal(pts, tree, i, 0.5, 8);
+    ASSERT_EQ(target.normal(i).x(), ref.x()) << i;  // bit for bit
+    ASSERT_EQ(target.normal(i).y(), ref.y()) << i;
+    normals += target.hasNormal(i);
+  }
+  EXPECT_GT(normals, pts.size() / 2);
+  // Queries: every map point moved by up to 1.5 m (near, far and off-map).
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  std::size_t found = 0, none = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Eigen::Vector2d q = pts[i] + Eigen::Vector2d(u(rng), u(rng));
+    for (const double radius : {0.05, 0.3, 1.0, 2.0}) {
+      struct Within {
+        double worst;
+        std::size_t index = 0;
+        bool found = false;
+        std::size_t size() const { return found ? 1 : 0; }
+        bool full() const { return true; }
+        bool addPoint(double d2, std::size_t j) {
+          if (d2 < worst) worst = d2, index = j, found = true;
+          return true;
+        }
+        double worstDist() const { return worst; }
+      } rs{std::nextafter(radius * radius, 1e300)};
+      tree.findNeighbors(rs, q.data(), nanoflann::SearchParams(32, 0, false));
+      const auto nb = target.nearest(q, radius);
+      ASSERT_EQ(nb.has_value(), rs.found) << i << " radius " << radius;
+      if (!nb) {
+        ++none;
+        continue;
+      }
+      ++found;
+      ASSERT_EQ(nb->index, rs.index) << i << " radius " << radius;
+      ASSERT_EQ(nb->distance2, rs.worst) << i << " radius " << radius;
+    }
+  }
+  EXPECT_GT(found, 1000u);
+  EXPECT_GT(none, 1000u);
+}
+
+TEST(MatchTarget, FarQueriesAndSparseOutliersStayExact) {
+  // A dense wall plus points hundreds of metres away (a diverged scan): the
+  // grid coarsens to bound its memory and still answers exactly.
+  Points2 pts;
+  for (int i = 0; i < 400; ++i) pts.emplace_back(0.05 * i, 0.0);
+  pts.emplace_back(900.0, -700.0);
+  pts.emplace_back(-500.0, 800.0);
+  const MatchTarget target(pts, 0.3);
+  auto brute = [&](const Eigen::Vector2d& q, double r) -> std::optional<std::size_t> {
+    double best = std::nextafter(r * r, 1e300);
+    std::optional<std::size_t> b;
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      if ((pts[i] - q).squaredNorm() < best) best = (pts[i] - q).squaredNorm(), b = i;
+    return b;
+  };
+  for (const Eigen::Vector2d q : {Eigen::Vector2d(10.02, 0.3), Eigen::Vector2d(899.5, -700.2),
+                                  Eigen::Vector2d(-2000.0, 5000.0), Eigen::Vector2d(-500.0, 799.0),
+                                  Eigen::Vector2d(25.0, 0.0), Eigen::Vector2d(1e12, -1e12)})
+    for (const double r : {0.1, 1.0, 3.0, 50.0}) {
+      const auto nb = target.nearest(q, r);
+      const auto b = brute(q, r);
+      ASSERT_EQ(nb.has_value(), b.has_value()) << q.transpose() << " r " << r;
+      if (nb) EXPECT_EQ(nb->index, *b) << q.transpose() << " r " << r;
+    }
+  EXPECT_FALSE(target.nearest(Eigen::Vector2d(std::nan(""), 0.0), 1.0).has_value());
 }

@@ -5,7 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <vector>
+#include <memory>
 
 #include "slamnav/odometry/Scan.h"
 
@@ -18,20 +18,26 @@ class LikelihoodGrid {
   LikelihoodGrid(const Points2& points, double resolution_m, double sigma_m, double margin_m, int levels);
 
   double resolution() const { return res_; }
-  int levels() const { return int(pyramid_.size()); }
+  int levels() const { return levels_; }
   /// Cell of a target-frame point (may lie outside the grid).
   Eigen::Vector2i cellOf(const Eigen::Vector2d& p) const;
   /// Value at level h for cell (ix, iy); 0 outside.
   float at(int h, int ix, int iy) const {
-    if (ix < 0 || iy < 0 || ix >= width_ || iy >= height_) return 0.f;
-    return pyramid_[std::size_t(h)][std::size_t(iy) * std::size_t(width_) + std::size_t(ix)];
+    if (unsigned(ix) >= unsigned(width_) || unsigned(iy) >= unsigned(height_)) return 0.f;
+    return level(h)[std::size_t(iy) * std::size_t(width_) + std::size_t(ix)];
   }
+  /// Row-major cells of level h (width() x height()).
+  const float* level(int h) const { return data_.get() + std::size_t(h) * plane_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
 
  private:
   double res_;
   Eigen::Vector2d origin_;
-  int width_ = 0, height_ = 0;
-  std::vector<std::vector<float>> pyramid_;
+  int width_ = 0, height_ = 0, levels_ = 0;
+  std::size_t plane_ = 0;
+  // All levels in one block, shared by copies (a grid is immutable once built).
+  std::shared_ptr<float[]> data_;
 };
 
 }  // namespace slamnav::odometry

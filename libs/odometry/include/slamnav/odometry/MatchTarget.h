@@ -1,6 +1,7 @@
 // The reference side of a scan match: a point set (a local map or a submap
-// around a loop candidate) with a k-d tree, per-point normals and, on demand,
-// NDT grids. Built once, matched against many times (thread-safe for reads).
+// around a loop candidate) with an exact nearest-neighbour index (a uniform grid,
+// the same neighbours as a k-d tree), per-point normals and, on demand, NDT
+// grids. Built once, matched against many times (thread-safe for reads).
 #pragma once
 
 #include <Eigen/Core>
