@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "slamnav/odometry/Localizability2D.h"
 #include "slamnav/odometry/RobustKernel.h"
 #include "slamnav/odometry/ScanMatcher.h"
 
@@ -94,6 +95,8 @@ MatchResult finishMatch(const Points2& source, const MatchTarget& target, const 
   r.covariance = q.covariance;
   r.degenerate_dims = q.degenerate_dims;
   r.degenerate_basis = q.degenerate_basis;
+  r.localizability = q.localizability;
+  r.weak_axis = q.weak_axis;
   const common::Pose2 d = common::between(guess, r.T_target_source);
   if (gn.too_few_pairs)
     r.status = MatchStatus::TooFewCorrespondences;
@@ -133,6 +136,20 @@ AlignmentQuality evaluateAlignment(const Points2& source, const MatchTarget& tar
   const detail::Step probe = detail::solveStep(sys, detail::rmsRadius(source), p.degeneracy_eigen_ratio);
   q.degenerate_dims = probe.degenerate_dims;
   q.degenerate_basis = probe.basis;
+  if (p.degeneracy_min_support > 0) {
+    // Localizability adds what the eigenvalue ratio misses: a corridor whose
+    // walls' noisy normals give the Hessian a fake share along its axis.
+    const Localizability2D l = localizability2D(source, target, T_target_source, p.inlier_distance_m,
+                                                p.degeneracy_alignment, p.degeneracy_min_support);
+    q.localizability = l.support;
+    q.weak_axis = l.axes.col(0);
+    for (int i = 0; i < l.degenerate_dims; ++i) {
+      Eigen::Vector3d b = l.basis.col(i);
+      for (int j = 0; j < q.degenerate_dims; ++j) b -= q.degenerate_basis.col(j) * q.degenerate_basis.col(j).dot(b);
+      if (b.norm() < 0.3 || q.degenerate_dims >= 3) continue;  // already degenerate there
+      q.degenerate_basis.col(q.degenerate_dims++) = b.normalized();
+    }
+  }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(q.information);
   Eigen::Vector3d inv = Eigen::Vector3d::Zero();
   for (int i = 0; i < 3; ++i)

@@ -33,11 +33,32 @@ Points2 buildSubmap(const std::vector<Points2>& kf_points, const std::vector<Pos
 }
 
 
+Eigen::Matrix3d projectOutDegenerate(const Eigen::Matrix3d& information, const Eigen::Matrix3d& basis, int dims,
+                                     double length_m) {
+  if (dims <= 0) return information;
+  // Scaled coordinates u = D d, D = diag(1, 1, L): the information of u is D^-1 I D^-1.
+  const Eigen::Matrix3d Dinv = Eigen::Vector3d(1.0, 1.0, 1.0 / std::max(length_m, 1e-3)).asDiagonal();
+  Eigen::Matrix3d P = Eigen::Matrix3d::Identity();
+  for (int i = 0; i < dims; ++i) P -= basis.col(i) * basis.col(i).transpose();
+  const Eigen::Matrix3d Iu = Dinv * information * Dinv;
+  const Eigen::Matrix3d D = Eigen::Vector3d(1.0, 1.0, std::max(length_m, 1e-3)).asDiagonal();
+  return D * (P * Iu * P) * D;
+}
+
 namespace {
+double rmsRadius(const Points2& pts) {
+  if (pts.empty()) return 1.0;
+  double s = 0;
+  for (const auto& p : pts) s += p.squaredNorm();
+  return std::sqrt(s / double(pts.size()));
+}
+
 // Gates of one converged match: overlap, fitness, consistency with the drift
 // the path since the candidate can explain, and a well-constrained solution.
-LoopDecision judge(const odometry::MatchResult& m, const Pose2& guess, double path_m, const LoopClosureParams& p) {
+LoopDecision judge(const odometry::MatchResult& m, const Pose2& guess, double path_m, double length_m,
+                   const LoopClosureParams& p) {
   LoopDecision d;
+  d.degenerate_dims = m.degenerate_dims;
   const Pose2 corr = guess.inverse() * m.T_target_source;
   d.T_cand_cur = m.T_target_source;
   d.information = m.information;
@@ -53,8 +74,11 @@ LoopDecision judge(const odometry::MatchResult& m, const Pose2& guess, double pa
     d.reason = "translation inconsistent with the estimate";
   else if (d.correction_deg > p.max_correction_deg + p.max_correction_per_m_deg * path_m)
     d.reason = "rotation inconsistent with the estimate";
-  else if (m.degenerate_dims > 0)
+  else if (m.degenerate_dims > 0 && (p.degenerate_matches != "project" || m.degenerate_dims >= 3))
     d.reason = "degenerate match";
+  else if (m.degenerate_dims > 0)
+    d.accepted = true, d.reason = "accepted (observable directions)",
+    d.information = projectOutDegenerate(m.information, m.degenerate_basis, m.degenerate_dims, length_m);
   else
     d.accepted = true, d.reason = "accepted";
   return d;
@@ -70,7 +94,7 @@ LoopDecision verifyLoop(const Points2& current, Submap& submap, const Pose2& T_m
   best.reason = "no start converged";
   const odometry::MatchResult direct = matcher.match(current, *submap.target, guess, p.max_correspondence_m);
   if (direct.success()) {
-    best = judge(direct, guess, path_m, p);
+    best = judge(direct, guess, path_m, rmsRadius(current), p);
     if (best.accepted || !wide) return best;
   }
   if (!wide) return best;
@@ -82,7 +106,7 @@ LoopDecision verifyLoop(const Points2& current, Submap& submap, const Pose2& T_m
   const odometry::MatchResult refined =
       matcher.match(current, *submap.target, found.T_target_source, p.max_correspondence_m);
   if (!refined.success()) return best;
-  LoopDecision d = judge(refined, guess, path_m, p);
+  LoopDecision d = judge(refined, guess, path_m, rmsRadius(current), p);
   if (d.accepted || !direct.success()) d.reason = d.accepted ? "accepted (wide search)" : d.reason + " (wide search)";
   return d.accepted || !direct.success() ? d : best;
 }

@@ -26,7 +26,8 @@ RefinementStats refineScanPoses(std::vector<Pose2>& T_map_scan, const std::vecto
     const Pose2 guess = T_map_kf[k].inverse() * T_map_scan[i];
     const odometry::MatchResult m = matcher.match(scan_points[i], *submap->target, guess, p.max_correspondence_m);
     const Pose2 corr = guess.inverse() * m.T_target_source;
-    const bool good = m.success() && m.degenerate_dims == 0 && m.overlap >= p.min_overlap &&
+    const bool partial_ok = p.degeneracy_min_support > 0 && m.degenerate_dims < 3;
+    const bool good = m.success() && (m.degenerate_dims == 0 || partial_ok) && m.overlap >= p.min_overlap &&
                       m.fitness_m <= p.max_fitness_m && std::hypot(corr.x, corr.y) <= p.max_correction_m &&
                       std::abs(corr.yaw) * 180.0 / M_PI <= p.max_correction_deg;
     if (good) {

@@ -17,6 +17,11 @@ Slam2D::Slam2D(const Slam2DConfig& config)
       wide_matcher_(config.loop_closure.wide_search
                         ? std::make_unique<odometry::CorrelativeMatcher>(config.loop_search, config.loop_matcher)
                         : nullptr),
+      refine_matcher_(odometry::makeScanMatcher([&] {
+        odometry::MatcherParams m = config.loop_matcher;
+        if (config.refinement.degeneracy_min_support > 0) m.degeneracy_min_support = config.refinement.degeneracy_min_support;
+        return m;
+      }())),
       graph_(config.graph),
       submaps_(config.loop_closure.submap_half_width, config.loop_closure.submap_voxel_m,
                config.odometry.normal_radius_m) {}
@@ -44,6 +49,18 @@ ScanOutcome Slam2D::addScan(const odometry::PolarScan& scan, const std::optional
   last_stamp_s_ = scan.stamp_s;
   out.keyframe = keyframe_selector_.update(odo.T_odom_base, scan.stamp_s, speed) != odometry::KeyframeReason::None;
   assembler_.addScan(scan.stamp_s, odo.T_odom_base, out.keyframe);
+  {
+    ScanRecord rec;
+    rec.stamp_s = scan.stamp_s;
+    rec.registered = odo.registered, rec.keyframe = out.keyframe, rec.recovered = odo.recovered;
+    rec.degenerate_dims = odo.match.degenerate_dims;
+    rec.overlap = odo.match.overlap, rec.fitness_m = odo.match.fitness_m;
+    rec.localizability = odo.match.localizability;
+    rec.weak_axis_odom = odo.T_odom_base.rotation() * odo.match.weak_axis;
+    rec.T_odom_base = odo.T_odom_base;
+    if (increment) rec.wheel_increment = *increment;
+    scan_records_.push_back(rec);
+  }
   // 4. Keyframe into the graph, then look for loops to it.
   if (out.keyframe) {
     addKeyframe(odo.T_odom_base, points, scan.stamp_s);
@@ -132,7 +149,7 @@ void Slam2D::finish() {
     std::vector<Pose2> poses;
     for (const auto& p : refined_) poses.push_back(p.pose);
     const RefinementStats r = refineScanPoses(poses, scan_points_, scan_keyframe_, scan_is_keyframe_, kf_points_, graph_.poses(),
-                                              submaps_, *loop_matcher_, config_.refinement);
+                                              submaps_, *refine_matcher_, config_.refinement);
     for (std::size_t i = 0; i < poses.size(); ++i) refined_[i].pose = poses[i];
     stats_.scans_refined = r.refined;
   }

@@ -34,6 +34,22 @@ std::string formatLoopClosures(const std::vector<LoopRecord>& loops) {
   return o.str();
 }
 
+std::string formatScanRecords(const std::vector<ScanRecord>& scans) {
+  std::ostringstream o;
+  o << "stamp,keyframe,registered,recovered,degenerate_dims,overlap,fitness_m,support_weak,support_strong,"
+       "support_rot,weak_axis_x,weak_axis_y,x,y,yaw,wheel_dx,wheel_dy,wheel_dyaw\n";
+  char buf[512];
+  for (const auto& r : scans) {
+    std::snprintf(buf, sizeof buf, "%.6f,%d,%d,%d,%d,%.3f,%.4f,%.0f,%.0f,%.0f,%.3f,%.3f,%.4f,%.4f,%.5f,%.4f,%.4f,%.5f\n",
+                  r.stamp_s, r.keyframe, r.registered, r.recovered, r.degenerate_dims, r.overlap, r.fitness_m,
+                  r.localizability(0), r.localizability(1), r.localizability(2), r.weak_axis_odom.x(),
+                  r.weak_axis_odom.y(), r.T_odom_base.x, r.T_odom_base.y, r.T_odom_base.yaw, r.wheel_increment.x,
+                  r.wheel_increment.y, r.wheel_increment.yaw);
+    o << buf;
+  }
+  return o.str();
+}
+
 Slam2DOutputFiles writeSlam2DOutputs(const std::string& dir, const Slam2D& slam,
                                      const std::vector<std::shared_ptr<mrpt::obs::CObservation2DRangeScan>>& kf_scans,
                                      const mapping::MappingConfig& mapping) {
@@ -47,6 +63,8 @@ Slam2DOutputFiles writeSlam2DOutputs(const std::string& dir, const Slam2D& slam,
   out.written.push_back("graph.g2o");
   common::writeFileAtomically(dir + "/loop_closures.csv", formatLoopClosures(slam.loops()));
   out.written.push_back("loop_closures.csv");
+  common::writeFileAtomically(dir + "/odometry.csv", formatScanRecords(slam.scanRecords()));
+  out.written.push_back("odometry.csv");
   // Maps from the optimised keyframes and their scans.
   std::vector<mapping::PosedScan> posed;
   for (std::size_t k = 0; k < kf_scans.size() && k < slam.graph().size(); ++k)

@@ -74,7 +74,9 @@ TEST(LidarOdometry, CorridorFallsBackToTheWheelPriorAlongIt) {
   for (int i = 0; i < 40; ++i) {
     r = odo.registerFrame(test::castScan(w, T_true, 360, 2 * M_PI, 10.0), 0.1 * i,
                           i == 0 ? std::nullopt : std::optional<common::Pose2>(wheel));
-    if (i > 0) EXPECT_EQ(r.match.degenerate_dims, 1) << i;
+    if (i > 0) {
+      EXPECT_EQ(r.match.degenerate_dims, 1) << i;
+    }
     T_true = T_true * step;
   }
   const common::Pose2 T_last_true = common::Pose2(0.0, 0.3, 0.0).inverse() * (T_true * step.inverse());

@@ -35,6 +35,10 @@ struct MatchResult {
   int iterations = 0;
   int degenerate_dims = 0;  ///< directions the scan could not constrain (kept at the guess)
   Eigen::Matrix3d degenerate_basis = Eigen::Matrix3d::Zero();  ///< columns: those directions (scaled)
+  /// Localizability (when degeneracy_min_support > 0): pairs supporting the weakest
+  /// translation axis, the strongest one and the rotation; the weakest axis (source frame).
+  Eigen::Vector3d localizability = Eigen::Vector3d::Zero();
+  Eigen::Vector2d weak_axis = Eigen::Vector2d::Zero();
   MatchStatus status = MatchStatus::TooFewPoints;
 
   /// True when the pose is usable (Converged or MaxIterations).

@@ -29,6 +29,19 @@ struct MatcherParams {
   /// ACES/Intel corridors sit at 1e-3..5e-3 and are still better matched than
   /// left to wheel odometry; an open-ended corridor is ~1e-9.
   double degeneracy_eigen_ratio = 1e-3;
+  /// Degeneracy by localizability (Localizability2D.h, X-ICP): a translation axis or
+  /// the rotation supported by fewer point-to-line pairs than this (normal, or
+  /// normalised moment, aligned with it by at least degeneracy_alignment) is
+  /// degenerate: the match keeps the guess (the wheel prior) along it. Decided on
+  /// the final alignment, in addition to the eigenvalue ratio. 0 = off.
+  /// Off by default, measured on the six bench logs ([matcher] only, 2026-12-15):
+  /// 10 fixes ACES' central corridor (front end -7.2 % -> -2.3 % of its length,
+  /// ATE 0.150 -> 0.120 m) but costs the simulated-odometry CARMEN logs, whose
+  /// wheels are worse than a weak match (aces 0.082 -> 0.146, intel 0.076 -> 0.090 m);
+  /// 3: ACES 0.129, CARMEN aces 0.089, relations 0.0372 -> 0.0375 m; 5: ACES 0.243
+  /// (a loop-closure cascade: ACES responds chaotically to small front-end changes).
+  double degeneracy_min_support = 0;
+  double degeneracy_alignment = 0.3;
   double min_residual_sigma_m = 0.01;   ///< floor of the residual std used to scale the information
 
   template <class V>
@@ -51,6 +64,10 @@ struct MatcherParams {
     v.field("ndt_cell_m", ndt_cell_m, "NDT cell edge", config::positive());
     v.field("hybrid_rotation_window_deg", hybrid_rotation_window_deg, "fine stage yaw window", config::positive());
     v.field("degeneracy_eigen_ratio", degeneracy_eigen_ratio, "degenerate direction threshold", config::between(0, 1));
+    v.field("degeneracy_min_support", degeneracy_min_support,
+            "fewer supporting point-to-line pairs along an axis = degenerate (0 = off)", config::nonNegative());
+    v.field("degeneracy_alignment", degeneracy_alignment, "|n . axis| (or normalised moment) of a supporting pair",
+            config::between(0, 1));
     v.field("min_residual_sigma_m", min_residual_sigma_m, "residual std floor", config::positive());
   }
   void validate() const {}

@@ -34,6 +34,10 @@ struct AlignmentQuality {
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
   int degenerate_dims = 0;
   Eigen::Matrix3d degenerate_basis = Eigen::Matrix3d::Zero();
+  /// Localizability (when degeneracy_min_support > 0): supporting pairs along the
+  /// weakest translation axis, the strongest one and the rotation; the weakest axis.
+  Eigen::Vector3d localizability = Eigen::Vector3d::Zero();
+  Eigen::Vector2d weak_axis = Eigen::Vector2d::Zero();
 };
 
 /// Pairs every source point (moved by T) with its nearest target point within

@@ -30,6 +30,10 @@ struct LoopClosureParams {
   bool wide_search = true;                ///< branch-and-bound search ([loop_search]) when ICP from the estimate fails
   double wide_search_min_sigma_m = 0.25;  ///< ... and the pose is this uncertain (else ICP's basin covers it)
   double max_correspondence_m = 0.6;
+  /// A match degenerate along some direction (a corridor's axis): reject it, or
+  /// accept it for the observable directions only (its information along the
+  /// degenerate ones removed, so it cannot hold a shortened corridor).
+  std::string degenerate_matches = "reject";
 
   template <class V>
   void visit(V& v);
@@ -42,8 +46,14 @@ struct LoopDecision {
   common::Pose2 T_cand_cur;        ///< matched relative pose
   Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
   double fitness_m = 0, overlap = 0;
+  int degenerate_dims = 0;         ///< directions the match could not constrain (information removed there)
   double correction_m = 0, correction_deg = 0;  ///< vs. the estimate before the match
 };
+
+/// `information` (x, y, yaw) with nothing left along the first `dims` columns of
+/// `basis` (scaled coordinates x, y, yaw * length_m, as the matchers return them).
+Eigen::Matrix3d projectOutDegenerate(const Eigen::Matrix3d& information, const Eigen::Matrix3d& basis, int dims,
+                                     double length_m);
 
 /// First and last keyframe of the submap around `center` among `count` keyframes.
 std::pair<std::size_t, std::size_t> submapWindow(std::size_t center, std::size_t half_width, std::size_t count);
@@ -85,4 +95,7 @@ void slamnav::slam::LoopClosureParams::visit(V& v) {
           "... and sqrt(trace of the position covariance) is at least this", config::nonNegative());
   v.field("max_correspondence_m", max_correspondence_m, "pairing distance of the verification match",
           config::positive());
+  v.field("degenerate_matches", degenerate_matches,
+          "a match degenerate along some direction: reject | project (accepted without information along it)",
+          config::Choices{{"reject", "project"}});
 }

@@ -2,7 +2,8 @@
 // against the (now consistent) submap of the keyframes around it, starting from
 // its interpolated pose, so neighbouring scans agree with the same map rather
 // than each inheriting front-end drift between keyframes. Gated: a scan keeps
-// its interpolated pose when the match is poor, degenerate or moves it too far.
+// its interpolated pose when the match is poor, degenerate or moves it too far
+// (with [refinement] degeneracy_min_support: along its degenerate directions only).
 // Keyframe scans keep their solved graph pose: their submap contains their own
 // points, so the match would only pull them back towards themselves.
 #pragma once
@@ -29,6 +30,11 @@ struct RefinementParams {
   /// multiple of this: a submap spans many keyframes, so neighbours can share one
   /// instead of each keyframe building its own (1 = the scan's own keyframe).
   std::uint32_t submap_stride = 3;
+  /// Localizability (odometry/Localizability2D.h) of each refinement match: > 0 = a
+  /// direction with fewer supporting pairs is degenerate and the scan keeps its
+  /// interpolated pose along it (refined in the others: no jitter along a corridor);
+  /// 0 = the loop matcher's own test, and a degenerate match keeps the interpolated pose.
+  double degeneracy_min_support = 0;
 
   template <class V>
   void visit(V& v) {
@@ -41,6 +47,9 @@ struct RefinementParams {
     v.field("submap_stride", submap_stride,
             "match against the submap of the nearest keyframe whose index is a multiple of this (fewer submaps)",
             config::between(1, 1000));
+    v.field("degeneracy_min_support", degeneracy_min_support,
+            "> 0: fewer supporting pairs along a direction = keep the interpolated pose along it, refine the rest",
+            config::nonNegative());
   }
   void validate() const {}
 };

@@ -24,6 +24,17 @@ struct LoopRecord {
   double final_weight = -1;  ///< robust-kernel weight after the final solve (-1: not in graph)
 };
 
+/// Per scan: how the odometry registered it (odometry.csv).
+struct ScanRecord {
+  double stamp_s = 0;
+  bool registered = false, keyframe = false, recovered = false;
+  int degenerate_dims = 0;
+  double overlap = 0, fitness_m = 0;
+  Eigen::Vector3d localizability = Eigen::Vector3d::Zero();  ///< weak axis, strong axis, rotation
+  Eigen::Vector2d weak_axis_odom = Eigen::Vector2d::Zero();  ///< weakest translation axis, odom frame
+  common::Pose2 T_odom_base, wheel_increment;                ///< registered pose; wheel increment (0 if none)
+};
+
 struct ScanOutcome {
   bool keyframe = false;
   bool registered = false;
@@ -50,6 +61,7 @@ class Slam2D {
   std::vector<StampedPose2> trajectory() const;  ///< every scan, map frame (refined after finish())
   std::vector<StampedPose2> keyframes() const;
   const std::vector<LoopRecord>& loops() const { return loops_; }
+  const std::vector<ScanRecord>& scanRecords() const { return scan_records_; }
   const KeyframeGraph2D& graph() const { return graph_; }
   const std::vector<odometry::Points2>& keyframePoints() const { return kf_points_; }
   const Slam2DStats& stats() const { return stats_; }
@@ -64,12 +76,14 @@ class Slam2D {
   odometry::KeyframeSelector keyframe_selector_;
   std::unique_ptr<odometry::ScanMatcher> loop_matcher_;
   std::unique_ptr<odometry::CorrelativeMatcher> wide_matcher_;
+  std::unique_ptr<odometry::ScanMatcher> refine_matcher_;  ///< the loop matcher, with [refinement]'s degeneracy test
   KeyframeGraph2D graph_;
   TrajectoryAssembler assembler_;
   SubmapCache submaps_;
   std::vector<odometry::Points2> kf_points_;
   std::vector<double> kf_path_m_, kf_stamps_;
   std::vector<LoopRecord> loops_;
+  std::vector<ScanRecord> scan_records_;
   std::vector<odometry::Points2> scan_points_;  ///< every scan, for the final refinement
   std::vector<std::size_t> scan_keyframe_;      ///< keyframe whose submap refines each scan
   std::vector<char> scan_is_keyframe_;          ///< keyframe scans keep their graph pose

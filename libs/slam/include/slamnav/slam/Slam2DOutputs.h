@@ -27,5 +27,7 @@ Slam2DOutputFiles writeSlam2DOutputs(const std::string& dir, const Slam2D& slam,
 
 /// loop_closures.csv text: every candidate with its scores and decision.
 std::string formatLoopClosures(const std::vector<LoopRecord>& loops);
+/// odometry.csv: per scan, registration, degeneracy and localizability support, pose, wheel increment.
+std::string formatScanRecords(const std::vector<ScanRecord>& scans);
 
 }  // namespace slamnav::slam
