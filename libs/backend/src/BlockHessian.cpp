@@ -32,24 +32,47 @@ BlockHessian::BlockHessian(const PoseGraph& graph, const std::vector<bool>& held
     offset_[v] = n_;
     n_ += dim_[v];
   }
-  // Block-column neighbourhoods, sorted by offset.
-  std::vector<std::vector<int>> nb(nv);
-  for (std::size_t f = 0; f < graph.factors().size(); ++f) {
-    vars_.push_back(graph.factorVariables(f));
-    for (int a : vars_.back())
-      for (int b : vars_.back())
-        if (offset_[a] >= 0 && offset_[b] >= 0) nb[b].push_back(a);
+  // Factor variables and block-column neighbourhoods in flat arrays (one allocation each).
+  const std::size_t nf = graph.factors().size();
+  fstart_.assign(nf + 1, 0);
+  bstart_.assign(nf + 1, 0);
+  for (std::size_t f = 0; f < nf; ++f) {
+    const std::size_t k = graph.factorVariables(f).size();
+    fstart_[f + 1] = fstart_[f] + static_cast<int>(k);
+    bstart_[f + 1] = bstart_[f] + static_cast<int>(k * k);
   }
+  fvars_.resize(fstart_[nf]);
+  std::vector<int> nb_start(nv + 1, 0);
+  for (std::size_t f = 0; f < nf; ++f) {
+    const auto& fv = graph.factorVariables(f);
+    std::copy(fv.begin(), fv.end(), fvars_.begin() + fstart_[f]);
+    for (int b : fv)
+      if (offset_[b] >= 0) nb_start[b + 1] += static_cast<int>(fv.size());
+  }
+  for (int v = 0; v < nv; ++v) nb_start[v + 1] += nb_start[v] + (offset_[v] >= 0 ? 1 : 0);
+  std::vector<int> nb(nb_start[nv]), fill(nb_start.begin(), nb_start.end() - 1);
+  for (int v = 0; v < nv; ++v)
+    if (offset_[v] >= 0) nb[fill[v]++] = v;
+  for (std::size_t f = 0; f < nf; ++f)
+    for (int i = fstart_[f]; i < fstart_[f + 1]; ++i)
+      for (int j = fstart_[f]; j < fstart_[f + 1]; ++j)
+        if (offset_[fvars_[i]] >= 0 && offset_[fvars_[j]] >= 0) nb[fill[fvars_[j]]++] = fvars_[i];
+  // Sort each neighbourhood by offset, drop duplicates, compact in place.
+  std::vector<int> nb_begin(nv + 1, 0);
+  int out = 0;
   for (int v = 0; v < nv; ++v) {
-    if (offset_[v] >= 0) nb[v].push_back(v);
-    std::sort(nb[v].begin(), nb[v].end(), [&](int a, int b) { return offset_[a] < offset_[b]; });
-    nb[v].erase(std::unique(nb[v].begin(), nb[v].end()), nb[v].end());
+    nb_begin[v] = out;
+    auto first = nb.begin() + nb_start[v], last = nb.begin() + fill[v];
+    std::sort(first, last, [&](int x, int y) { return offset_[x] < offset_[y]; });
+    last = std::unique(first, last);
+    for (auto it = first; it != last; ++it) nb[out++] = *it;
   }
+  nb_begin[nv] = out;
   col_nnz_.assign(nv, 0);
   long nnz = 0;
   for (int v = 0; v < nv; ++v) {
     if (offset_[v] < 0) continue;
-    for (int a : nb[v]) col_nnz_[v] += dim_[a];
+    for (int i = nb_begin[v]; i < nb_begin[v + 1]; ++i) col_nnz_[v] += dim_[nb[i]];
     nnz += static_cast<long>(col_nnz_[v]) * dim_[v];
   }
   H_.resize(n_, n_);
@@ -62,24 +85,23 @@ BlockHessian::BlockHessian(const PoseGraph& graph, const std::vector<bool>& held
     col_start[v] = pos;
     for (int c = 0; c < dim_[v]; ++c) {
       outer[offset_[v] + c] = pos;
-      for (int a : nb[v])
-        for (int r = 0; r < dim_[a]; ++r) inner[pos++] = offset_[a] + r;
+      for (int i = nb_begin[v]; i < nb_begin[v + 1]; ++i)
+        for (int r = 0; r < dim_[nb[i]]; ++r) inner[pos++] = offset_[nb[i]] + r;
     }
   }
   outer[n_] = pos;
   auto blockIndex = [&](int a, int b) {
     if (offset_[a] < 0 || offset_[b] < 0) return -1;
     int row = 0;
-    for (int x : nb[b]) {
-      if (x == a) break;
-      row += dim_[x];
-    }
+    for (int i = nb_begin[b]; i < nb_begin[b + 1] && nb[i] != a; ++i) row += dim_[nb[i]];
     return col_start[b] + row;
   };
-  block_.resize(vars_.size());
-  for (std::size_t f = 0; f < vars_.size(); ++f)
-    for (int a : vars_[f])
-      for (int b : vars_[f]) block_[f].push_back(blockIndex(a, b));
+  fblock_.resize(bstart_[nf]);
+  for (std::size_t f = 0; f < nf; ++f) {
+    int* blk = fblock_.data() + bstart_[f];
+    for (int i = fstart_[f]; i < fstart_[f + 1]; ++i)
+      for (int j = fstart_[f]; j < fstart_[f + 1]; ++j) *blk++ = blockIndex(fvars_[i], fvars_[j]);
+  }
   diag_index_.resize(n_);
   for (int v = 0; v < nv; ++v) {
     if (offset_[v] < 0) continue;
@@ -102,10 +124,9 @@ using Stride = Eigen::OuterStride<>;
 /// Fixed-size path for factors of dimension R on variables of dimension C
 /// (SE(2): 3×3, SE(3): 6×6), where dynamic-size products would dominate.
 template <int R, int C>
-void addFixed(const std::vector<int>& vars, const std::vector<int>& blocks, const std::vector<int>& offset,
+void addFixed(const int* vars, int k, const int* blocks, const std::vector<int>& offset,
               const std::vector<int>& col_nnz, const Linearization& lin, const Information& omega_dyn, double w,
               double* values, Eigen::VectorXd& g) {
-  const int k = static_cast<int>(vars.size());
   const Eigen::Matrix<double, R, R> omega = w * omega_dyn;
   const Eigen::Matrix<double, R, 1> wr = omega * lin.r;
   Eigen::Matrix<double, R, C> J[kMaxFactorKeys], W[kMaxFactorKeys];
@@ -128,12 +149,13 @@ void addFixed(const std::vector<int>& vars, const std::vector<int>& blocks, cons
 }  // namespace
 
 void BlockHessian::add(std::size_t f, const Linearization& lin, const Information& omega, double w) {
-  const auto& vars = vars_[f];
-  const int k = static_cast<int>(vars.size());
+  const int* vars = fvars_.data() + fstart_[f];
+  const int* blocks = fblock_.data() + bstart_[f];
+  const int k = fstart_[f + 1] - fstart_[f];
   bool uniform = true;
-  for (int v : vars) uniform = uniform && dim_[v] == omega.rows();
-  if (uniform && omega.rows() == 3) return addFixed<3, 3>(vars, block_[f], offset_, col_nnz_, lin, omega, w, H_.valuePtr(), g_);
-  if (uniform && omega.rows() == 6) return addFixed<6, 6>(vars, block_[f], offset_, col_nnz_, lin, omega, w, H_.valuePtr(), g_);
+  for (int i = 0; i < k; ++i) uniform = uniform && dim_[vars[i]] == omega.rows();
+  if (uniform && omega.rows() == 3) return addFixed<3, 3>(vars, k, blocks, offset_, col_nnz_, lin, omega, w, H_.valuePtr(), g_);
+  if (uniform && omega.rows() == 6) return addFixed<6, 6>(vars, k, blocks, offset_, col_nnz_, lin, omega, w, H_.valuePtr(), g_);
   const Residual wr = w * (omega * lin.r);
   double* values = H_.valuePtr();
   for (int b = 0; b < k; ++b) {
@@ -142,7 +164,7 @@ void BlockHessian::add(std::size_t f, const Linearization& lin, const Informatio
     const JacobianBlock W = w * (omega * lin.J[b]);
     g_.segment(offset_[vb], dim_[vb]).noalias() += lin.J[b].transpose() * wr;
     for (int a = 0; a < k; ++a) {
-      const int idx = block_[f][a * k + b];
+      const int idx = blocks[a * k + b];
       if (idx < 0) continue;
       Eigen::Map<Eigen::MatrixXd, 0, Stride> blk(values + idx, dim_[vars[a]], dim_[vb], Stride(col_nnz_[vb]));
       blk.noalias() += lin.J[a].transpose() * W;

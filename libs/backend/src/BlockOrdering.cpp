@@ -3,6 +3,7 @@
 
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCore>
+#include <algorithm>
 #include <numeric>
 
 namespace slamnav::backend {
@@ -13,19 +14,30 @@ std::vector<int> fillReducingOrder(int n, const std::vector<std::pair<int, int>>
     std::iota(order.begin(), order.end(), 0);
     return order;
   }
-  // Pattern (values irrelevant) with both triangles and the diagonal, built column by column.
-  std::vector<int> count(n + 1, 1);
+  // Symmetric pattern with the diagonal (values irrelevant), columns sorted and without duplicates
+  // (several factors on one pair), built directly in compressed form.
+  std::vector<int> start(n + 1, 0);
   for (const auto& [a, b] : edges)
-    if (a != b) ++count[a], ++count[b];
+    if (a != b) ++start[a + 1], ++start[b + 1];
+  for (int v = 0; v < n; ++v) start[v + 1] += start[v] + 1;
+  std::vector<int> idx(start[n]), fill(start.begin(), start.end() - 1);
+  for (int v = 0; v < n; ++v) idx[fill[v]++] = v;
+  for (const auto& [a, b] : edges)
+    if (a != b) idx[fill[a]++] = b, idx[fill[b]++] = a;
   Eigen::SparseMatrix<double> P(n, n);
-  P.reserve(Eigen::Map<Eigen::VectorXi>(count.data(), n));
-  for (int v = 0; v < n; ++v) P.insert(v, v) = 1.0;
-  for (const auto& [a, b] : edges)
-    if (a != b) {
-      P.coeffRef(a, b) = 1.0;  // duplicates (several factors on one pair) collapse here
-      P.coeffRef(b, a) = 1.0;
+  P.resizeNonZeros(start[n]);
+  int nnz = 0;
+  for (int v = 0; v < n; ++v) {
+    P.outerIndexPtr()[v] = nnz;
+    std::sort(idx.begin() + start[v], idx.begin() + fill[v]);
+    const auto last = std::unique(idx.begin() + start[v], idx.begin() + fill[v]);
+    for (auto it = idx.begin() + start[v]; it != last; ++it) {
+      P.innerIndexPtr()[nnz] = *it;
+      P.valuePtr()[nnz++] = 1.0;
     }
-  P.makeCompressed();
+  }
+  P.outerIndexPtr()[n] = nnz;
+  P.data().resize(nnz);
   Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> perm;
   Eigen::AMDOrdering<int> amd;
   amd(P, perm);  // perm.indices()[k] = the node eliminated k-th

@@ -37,8 +37,8 @@ class BlockHessian {
   std::vector<int> offset_, dim_;
   std::vector<int> col_nnz_;            ///< per variable: entries in each of its scalar columns
   std::vector<int> diag_index_;         ///< value index of H(k, k)
-  std::vector<std::vector<int>> vars_;  ///< per factor: its variable indices
-  std::vector<std::vector<int>> block_; ///< per factor: value index of block (a, b), a-major, -1 if held
+  std::vector<int> fstart_, fvars_;     ///< factor f's variable indices: fvars_[fstart_[f] .. fstart_[f + 1])
+  std::vector<int> bstart_, fblock_;    ///< factor f's value index of block (a, b), a-major, -1 if held
   Eigen::SparseMatrix<double> H_;
   Eigen::VectorXd g_;
 };
