@@ -145,4 +145,15 @@ Vlp16Points decodeVlp16(const std::uint8_t* packets, std::size_t n, const std::v
   return out;
 }
 
+std::vector<int> vlp16FiringHalf(const std::vector<std::uint8_t>& ring, int parity) {
+  std::vector<int> keep;
+  keep.reserve(ring.size() / 2 + 1);
+  int firing = 0;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    if (i > 0 && ring[i] <= ring[i - 1]) ++firing;
+    if (firing % 2 == parity) keep.push_back(int(i));
+  }
+  return keep;
+}
+
 }  // namespace slamnav::io

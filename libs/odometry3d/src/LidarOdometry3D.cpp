@@ -47,7 +47,9 @@ Registration3DResult LidarOdometry3D::update(const Cloud3& cloud, const Eigen::I
     AlignOptions opt;
     opt.prior_information = prior_information;
     opt.max_correspondence_m = pairingDistance();
-    r = matcher_->align(cloud, map_.target(), predicted, opt);
+    // A wide-basin start (off by default): yaw / x / y around the prediction.
+    last_search_ = searchGuess3D(cloud, map_.target(), predicted, p_.guess_search);
+    r = matcher_->align(cloud, map_.target(), last_search_.T_target_source, opt);
     if (!r.converged) r.T_target_source = predicted;
     // 3. Learn how wrong the prediction was.
     if (r.converged) adaptThreshold(predicted, r.T_target_source);

@@ -126,30 +126,51 @@ void Target3D::computeNormal(const Eigen::Vector3f& p, Eigen::Vector3f& normal, 
 
 std::optional<Target3D::Neighbour> Target3D::nearest(const Eigen::Vector3f& p, float max_dist_m) const {
   const double inv = 1.0 / params_.voxel_m;
+  const float edge = float(params_.voxel_m);
   // Search at most the 27 voxels around p (KISS-ICP): beyond one voxel edge a
   // nearest neighbour is not worth the cost (a 2 m ball over 1 m voxels is 125).
-  const float r = std::min(max_dist_m, float(params_.voxel_m));
+  // Exact pruning: p's own voxel first, then only the neighbours whose box is
+  // nearer than the best point so far (usually 0-3 of 26).
+  const float r = std::min(max_dist_m, edge);
   const int x0 = int(std::floor((p.x() - r) * inv)), x1 = int(std::floor((p.x() + r) * inv));
   const int y0 = int(std::floor((p.y() - r) * inv)), y1 = int(std::floor((p.y() + r) * inv));
   const int z0 = int(std::floor((p.z() - r) * inv)), z1 = int(std::floor((p.z() + r) * inv));
+  const int cx = int(std::floor(p.x() * inv)), cy = int(std::floor(p.y() * inv)), cz = int(std::floor(p.z() * inv));
   float best = r * r;
   const Voxel* bv = nullptr;
   std::size_t bi = 0;
-  for (int x = x0; x <= x1; ++x)
-    for (int y = y0; y <= y1; ++y)
-      for (int z = z0; z <= z1; ++z) {
-        const auto it = voxels_.find({x, y, z});
-        if (it == voxels_.end()) continue;
-        const auto& pts = it->second.points;
-        for (std::size_t j = 0; j < pts.size(); ++j) {
-          const float d2 = (pts[j] - p).squaredNorm();
-          if (d2 < best) {
-            best = d2;
-            bv = &it->second;
-            bi = j;
-          }
-        }
+  auto scan = [&](const Voxel& v) {
+    const auto& pts = v.points;
+    for (std::size_t j = 0; j < pts.size(); ++j) {
+      const float d2 = (pts[j] - p).squaredNorm();
+      if (d2 < best) {
+        best = d2;
+        bv = &v;
+        bi = j;
       }
+    }
+  };
+  if (const auto it = voxels_.find({cx, cy, cz}); it != voxels_.end()) scan(it->second);
+  // Squared distance from p to the slab [i, i + 1) * edge along one axis.
+  auto gap2 = [edge](float q, int i) {
+    const float lo = float(i) * edge, hi = lo + edge;
+    const float d = q < lo ? lo - q : (q > hi ? q - hi : 0.f);
+    return d * d;
+  };
+  for (int x = x0; x <= x1; ++x) {
+    const float gx = gap2(p.x(), x);
+    if (gx >= best) continue;
+    for (int y = y0; y <= y1; ++y) {
+      const float gxy = gx + gap2(p.y(), y);
+      if (gxy >= best) continue;
+      for (int z = z0; z <= z1; ++z) {
+        if (x == cx && y == cy && z == cz) continue;
+        if (gxy + gap2(p.z(), z) >= best) continue;
+        const auto it = voxels_.find({x, y, z});
+        if (it != voxels_.end()) scan(it->second);
+      }
+    }
+  }
   if (!bv) return std::nullopt;
   if (params_.normal_neighbours == 0) return Neighbour{bv->points[bi], bv->plane_normal, bv->has_plane, best};
   return Neighbour{bv->points[bi], bv->normals[bi], bv->has_normal[bi] != 0, best};

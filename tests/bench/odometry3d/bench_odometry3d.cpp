@@ -26,6 +26,7 @@
 #include "slamnav/odometry3d/LidarOdometry3D.h"
 #include "slamnav/odometry3d/Preprocess3D.h"
 #include "slamnav/io/CloudPoints.h"
+#include "slamnav/io/Vlp16Decoder.h"
 
 #include <mrpt/obs/CObservationVelodyneScan.h>
 #include <mrpt/obs/CRawlog.h>
@@ -104,7 +105,8 @@ Run runOne(const std::string& name, const Sequence3D& seq, Step step) {
       std::cerr << "trace " << k << " " << fmt(r.ms.back(), 1) << " ms, gt " << fmt(100 * dg.translation().norm(), 0) << " cm "
                 << fmt(Eigen::AngleAxisd(dg.rotation()).angle() * 180 / M_PI, 2) << " deg, err "
                 << fmt(100 * E.translation().norm(), 1) << " cm (" << fmt(100 * E.translation().x(), 1) << " " << fmt(100 * E.translation().y(), 1) << " " << fmt(100 * E.translation().z(), 1) << ") " << fmt(Eigen::AngleAxisd(E.rotation()).angle() * 180 / M_PI, 3)
-                << " deg " << (o.ok ? "ok" : "FAIL") << " " << o.why << " " << o.detail << "\n";
+                << " deg, est " << fmt(100 * de.translation().norm(), 1) << " cm "
+                << fmt(Eigen::AngleAxisd(de.rotation()).angle() * 180 / M_PI, 2) << " deg " << (o.ok ? "ok" : "FAIL") << " " << o.why << " " << o.detail << "\n";
     }
     r.poses.push_back(o.T_odom_base);
     r.map_size.push_back(o.map_size);
@@ -134,9 +136,16 @@ struct MotionModel {
 enum class Deskew { None, ToStart, ToMiddle };
 
 Step scanToMap(const std::string& method, const Preprocess3DParams& pre, Deskew mode = Deskew::ToMiddle,
-               bool voxel_planes = true) {
+               bool voxel_planes = true, bool guess_search = false) {
   LidarOdometry3DParams p;
   p.matcher.method = method;
+  if (guess_search) {  // the wide-basin start (libs/odometry3d GuessSearch3D.h; off by default)
+    p.guess_search.yaw_window_deg = 9;
+    p.guess_search.yaw_step_deg = 1.5;
+    p.guess_search.translation_window_m = 0.5;
+    p.guess_search.translation_step_m = 0.25;
+    p.guess_search.max_points = 150;
+  }
   if (!voxel_planes) {  // the old k-NN normals: [local_map3d] normal_neighbours = 10, normal_max_planarity = 0.15
     p.local_map.target.normal_neighbours = 10;
     p.local_map.target.normal_max_planarity = 0.15;
@@ -150,14 +159,19 @@ Step scanToMap(const std::string& method, const Preprocess3DParams& pre, Deskew 
     const SweepMotion motion = mm->sweepMotion();
     const double t_ref = ds && mode == Deskew::ToMiddle ? sweepMidTime(raw) : 0.0;
     const Cloud3 c = preprocess(ds ? deskew(raw, motion, t_ref) : raw, pre);
-    const Registration3DResult r = odo->update(c, odo->predictConstantVelocity(c.stamp_s), Matrix6d::Zero());
+    const Eigen::Isometry3d guess = odo->predictConstantVelocity(c.stamp_s);
+    const Registration3DResult r = odo->update(c, guess, Matrix6d::Zero());
     mm->advance(r.T_target_source, c.stamp_s);
     // The pose at the sweep's stamp (what the ground truth gives): T(stamp) = T(t_ref) T_ref_base(t_ref)^-1.
     const Eigen::Isometry3d T_stamp = t_ref != 0.0 ? r.T_target_source * motion.at(t_ref).inverse() : r.T_target_source;
     Outcome o{T_stamp, r.converged, odo->localMapSize(), r.termination + (r.degenerate ? " degenerate " + std::to_string(r.degenerate_dims) : ""), {}};
     if (g_trace) {
       std::ostringstream d;
-      d << "it " << r.iterations << " overlap " << fmt(r.overlap, 2) << " fit " << fmt(100 * r.fitness_m, 1) << " cm, pts "
+      const Eigen::Isometry3d corr = guess.inverse() * r.T_target_source;
+      const auto& gs = odo->lastGuessSearch();
+      if (gs.moved) d << "search " << gs.guess_score << "->" << gs.score << " ";
+      d << "corr " << fmt(100 * corr.translation().norm(), 1) << " cm " << fmt(Eigen::AngleAxisd(corr.rotation()).angle() * 180 / M_PI, 2)
+        << " deg it " << r.iterations << " overlap " << fmt(r.overlap, 2) << " fit " << fmt(100 * r.fitness_m, 1) << " cm, pts "
         << c.size() << " map " << odo->localMapSize() << " thr " << fmt(odo->pairingDistance(), 2);
       d << " support " << r.localizability.transpose().format(Eigen::IOFormat(0));
       if (r.degenerate) d << " basis0 " << r.degenerate_basis.col(0).transpose().format(Eigen::IOFormat(2));
@@ -284,17 +298,6 @@ std::string table(const Sequence3D& s, std::vector<Run>& runs) {
   return o.str();
 }
 // ---- the real VLP-16 sweep (MRPT's test_velodyne_VLP16.rawlog: one sweep) ------
-/// Points of one firing-sequence parity (a new firing starts where the ring number drops).
-Cloud3 firingHalf(const Cloud3& c, int parity) {
-  std::vector<int> keep;
-  int firing = 0;
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    if (i > 0 && c.ring[i] <= c.ring[i - 1]) ++firing;
-    if (firing % 2 == parity) keep.push_back(int(i));
-  }
-  return selectPoints(c, keep);
-}
-
 std::string realSweepTable(const std::string& path) {
   std::ostringstream o;
   // 1. Decoding: ours (io::timedCloudInSensorFrame) vs MRPT 2.5.8 generatePointCloud, same packets.
@@ -342,8 +345,8 @@ std::string realSweepTable(const std::string& path) {
   T_true.linear() = (Eigen::AngleAxisd(2.0 * M_PI / 180, Eigen::Vector3d::UnitZ()) *
                      Eigen::AngleAxisd(0.5 * M_PI / 180, Eigen::Vector3d::UnitX())).toRotationMatrix();
   T_true.translation() = Eigen::Vector3d(0.15, -0.1, 0.03);
-  const Cloud3 a = preprocess(firingHalf(sweep, 0), pre);
-  const Cloud3 b = preprocess(transformCloud(firingHalf(sweep, 1), T_true.inverse()), pre);
+  const Cloud3 a = preprocess(selectPoints(sweep, io::vlp16FiringHalf(sweep.ring, 0)), pre);
+  const Cloud3 b = preprocess(transformCloud(selectPoints(sweep, io::vlp16FiringHalf(sweep.ring, 1)), T_true.inverse()), pre);
   o << "Registration of the second-firing half (moved by 0.18 m, 2.1 deg) onto the first-firing half, both "
        "0.2 m voxels (" << a.size() << " / " << b.size() << " points):\n\n"
     << "| method | error cm | error deg | ms |\n|---|---|---|---|\n";
@@ -434,6 +437,7 @@ int main(int argc, char** argv) {
         if (only.empty() || name == only) runs.push_back(runOne(name, s, std::move(step)));
       };
       add("ours scan-to-map icp", scanToMap("icp", pre));
+      add("ours scan-to-map icp + guess search", scanToMap("icp", pre, Deskew::ToMiddle, true, true));
       add("ours scan-to-map ndt", scanToMap("ndt", pre));
       add("ours scan-to-map icp, k-NN normals", scanToMap("icp", pre, Deskew::ToMiddle, false));
       add("ours scan-to-map icp, deskew to start", scanToMap("icp", pre, Deskew::ToStart));

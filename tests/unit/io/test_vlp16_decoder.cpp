@@ -200,3 +200,22 @@ TEST(Vlp16Decoder, MalformedPacketsAreTypedErrorsNamingRecordAndPacket) {
     EXPECT_NE(c.warning.find("not a VLP-16"), std::string::npos);
   }
 }
+
+TEST(Vlp16FiringHalf, SplitsAlternateFiringsEvenWithDroppedReturns) {
+  // Four firings of 16 channels in decode order; firing 2 lost channels 0..3 and firing 3 channel 15.
+  std::vector<std::uint8_t> ring;
+  for (int f = 0; f < 4; ++f)
+    for (int c = 0; c < 16; ++c) {
+      if ((f == 2 && c < 4) || (f == 3 && c == 15)) continue;
+      ring.push_back(std::uint8_t(c));
+    }
+  const std::vector<int> even = slamnav::io::vlp16FiringHalf(ring, 0), odd = slamnav::io::vlp16FiringHalf(ring, 1);
+  ASSERT_EQ(even.size(), 16u + 12u);
+  ASSERT_EQ(odd.size(), 16u + 15u);
+  EXPECT_EQ(even.front(), 0);
+  EXPECT_EQ(even[16], 32);  // firing 2 starts at index 32 with channel 4
+  EXPECT_EQ(ring[std::size_t(even[16])], 4);
+  EXPECT_EQ(odd.front(), 16);
+  EXPECT_EQ(odd.back(), int(ring.size()) - 1);
+  EXPECT_EQ(even.size() + odd.size(), ring.size());
+}

@@ -9,24 +9,12 @@
 
 #include "SyntheticScene3.h"
 #include "VelodyneLog.h"
+#include "slamnav/io/Vlp16Decoder.h"
 #include "slamnav/odometry3d/Preprocess3D.h"
 #include "slamnav/odometry3d/Registration3D.h"
 
 using namespace slamnav::odometry3d;
 using namespace slamnav::odometry3d::test;
-
-namespace {
-/// Points of alternate firings (a new firing starts where the ring number drops).
-Cloud3 firings(const Cloud3& c, int parity) {
-  std::vector<int> keep;
-  int firing = 0;
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    if (i > 0 && c.ring[i] <= c.ring[i - 1]) ++firing;
-    if (firing % 2 == parity) keep.push_back(int(i));
-  }
-  return selectPoints(c, keep);
-}
-}  // namespace
 
 TEST(RealVelodyne, InterleavedHalvesOfARealSweepRegisterAndMatchersAgree) {
   const auto sweeps = readVelodyneSweeps(std::string(SLAMNAV_MRPT_DATASETS) + "/test_velodyne_VLP16.rawlog");
@@ -43,13 +31,13 @@ TEST(RealVelodyne, InterleavedHalvesOfARealSweepRegisterAndMatchersAgree) {
   pre.min_range_m = 0.5;
   pre.voxel = "fixed";
   pre.voxel_m = 0.2;  // a small indoor-ish scene: keep structure
-  const Cloud3 a = preprocess(firings(sweep, 0), pre);
-  const Cloud3 b = firings(sweep, 1);
+  const Cloud3 a = preprocess(selectPoints(sweep, slamnav::io::vlp16FiringHalf(sweep.ring, 0)), pre);
+  const Cloud3 b = selectPoints(sweep, slamnav::io::vlp16FiringHalf(sweep.ring, 1));
   const Eigen::Isometry3d T_true = pose(0.15, -0.1, 0.03, 0.5, -0.5, 2.0);
   const Cloud3 source = preprocess(transformCloud(b, T_true.inverse()), pre);
   Target3DParams tp;
   tp.voxel_m = 0.5;
-  const Target3D target(firings(sweep, 0).xyz, tp);
+  const Target3D target(selectPoints(sweep, slamnav::io::vlp16FiringHalf(sweep.ring, 0)).xyz, tp);
   std::cout << "real sweep: " << sweep.size() << " points; source " << source.size() << ", target half "
             << a.size() << " (after a 0.2 m voxel)\n";
   Matcher3DParams np, ip;

@@ -64,7 +64,9 @@ struct Flags {
 
 /// Lidar-only odometry from the true poses offset by `offset_base` (in the base frame): the
 /// prediction is off by a known amount, the flag and the kept / corrected offset are measured.
-Flags run(const SimRun& sim, const Eigen::Vector3d& axis_world, const Eigen::Vector3d& offset_base) {
+/// zero_motion: the prediction is the previous sweep's true pose (a guess that does not move).
+Flags run(const SimRun& sim, const Eigen::Vector3d& axis_world, const Eigen::Vector3d& offset_base,
+          bool zero_motion = false, std::size_t score_from = 2) {
   odometry3d::LidarOdometry3DParams p;
   odometry3d::LidarOdometry3D odo(p);
   Flags f;
@@ -73,10 +75,11 @@ Flags run(const SimRun& sim, const Eigen::Vector3d& axis_world, const Eigen::Vec
     const Eigen::Isometry3d truth = W0.inverse() * sim.T_world_base[k];
     Eigen::Isometry3d predicted = truth;
     if (k > 0) predicted.translation() += truth.rotation() * offset_base;
+    if (k > 0 && zero_motion) predicted = W0.inverse() * sim.T_world_base[k - 1];
     const auto r = odo.update(sim.clouds[k], predicted, odometry3d::Matrix6d::Zero());
     // Scored from the third sweep: a map of one sweep is mostly single ring lines, which have no
     // plane (no normal), so the second sweep sees few planes anywhere.
-    if (k < 2) continue;
+    if (k < score_from) continue;
     ++f.sweeps;
     if (!r.degenerate) continue;
     ++f.degenerate;
@@ -90,6 +93,7 @@ Flags run(const SimRun& sim, const Eigen::Vector3d& axis_world, const Eigen::Vec
     if (r.degenerate_basis.col(0).tail<3>().norm() < 1e-9 && angle < 5 * M_PI / 180) ++f.along_axis;
     // Along the axis the prediction is kept, across it the scan corrects it.
     const Eigen::Vector3d err_base = truth.rotation().transpose() * (r.T_target_source.translation() - truth.translation());
+    if (zero_motion) continue;  // nothing is kept exactly: the guess itself lags
     f.worst_kept_error_m = std::max(f.worst_kept_error_m, std::abs(err_base.dot(axis_base) - offset_base.dot(axis_base)));
     f.worst_corrected_error_m = std::max(f.worst_corrected_error_m, (err_base - axis_base * err_base.dot(axis_base)).norm());
     Eigen::Matrix<double, 6, 1> v = Eigen::Matrix<double, 6, 1>::Zero();
@@ -116,6 +120,26 @@ TEST(DegeneracyOnSimulatedSweeps, CorridorFlagsItsAxisAndKeepsThePredictionAlong
   EXPECT_LT(f.worst_corrected_error_m, 0.03);  // across: the 6 cm offset removed by the walls
   EXPECT_LT(f.worst_observable_info, 1e-3 * f.info_across);  // the flagged axis is within ~2 deg of x
   EXPECT_GT(f.info_across, 1e4);
+}
+
+TEST(DegeneracyOnSimulatedSweeps, CorridorIsFlaggedAlongItsAxisWhenTheGuessDoesNotMove) {
+  // Cruising at 2 m/s (20 cm per sweep) with a guess that stays at the previous pose: the flag
+  // must come from the geometry of the pairs, not from the guess being off along the axis.
+  const SimRun sim = simulateSweeps("3d-corridor.ini", 60, 12);
+  const Flags f = run(sim, Eigen::Vector3d::UnitX(), Eigen::Vector3d::Zero(), true);
+  ASSERT_EQ(f.sweeps, 10);
+  EXPECT_GE(f.degenerate, 9) << "of " << f.sweeps << f.supports;
+  EXPECT_EQ(f.along_axis, f.degenerate);
+}
+
+TEST(DegeneracyOnSimulatedSweeps, CorridorRampIsFlaggedFromItsFirstMetres) {
+  // The acceleration ramp (2 s static, then 3 s to 2 m/s): the map from 10 static sweeps, scored
+  // on sweeps 20..33 (the first ~1.3 m), guess at the previous pose.
+  const SimRun sim = simulateSweeps("3d-corridor.ini", 10, 24);
+  const Flags f = run(sim, Eigen::Vector3d::UnitX(), Eigen::Vector3d::Zero(), true, 10);
+  ASSERT_EQ(f.sweeps, 14);
+  EXPECT_GE(f.degenerate, 13) << "of " << f.sweeps << f.supports;
+  EXPECT_EQ(f.along_axis, f.degenerate);
 }
 
 TEST(DegeneracyOnSimulatedSweeps, ParkingIsNotDegenerate) {

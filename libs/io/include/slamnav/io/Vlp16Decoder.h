@@ -88,6 +88,12 @@ inline std::uint8_t velodyneProductId(const std::uint8_t* packet) { return packe
 Vlp16Points decodeVlp16(const std::uint8_t* packets, std::size_t n_packets, const std::vector<Vlp16Laser>& calib,
                         const Vlp16DecodeParams& p = {});
 
+/// Indices of the points of every other firing sequence (parity 0: the 1st, 3rd, ... firing;
+/// 1: the 2nd, 4th, ...), given the rings of a decoded sweep in decode order: a new firing
+/// starts where the ring number does not increase. The two halves sample the same surfaces
+/// interleaved (a real-geometry registration pair from one sweep).
+std::vector<int> vlp16FiringHalf(const std::vector<std::uint8_t>& ring, int parity);
+
 /// Non-zero returns in the packets (no decoding): what the sweep can give at most.
 std::size_t vlp16ReturnCount(const std::uint8_t* packets, std::size_t n_packets);
 

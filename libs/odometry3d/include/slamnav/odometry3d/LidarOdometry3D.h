@@ -15,6 +15,7 @@
 
 #include <optional>
 
+#include "slamnav/odometry3d/GuessSearch3D.h"
 #include "slamnav/odometry3d/LocalMap3D.h"
 #include "slamnav/odometry3d/Registration3D.h"
 
@@ -23,6 +24,7 @@ namespace slamnav::odometry3d {
 struct LidarOdometry3DParams {
   Matcher3DParams matcher;     ///< [matcher3d], not visited here
   LocalMap3DParams local_map;  ///< [local_map3d], not visited here
+  GuessSearch3DParams guess_search;  ///< [guess_search3d], not visited here (default: off)
   // Adaptive pairing distance (KISS-ICP, Vizzo et al. RA-L 2023, eq. 4): 3 sigma of
   // the recent prediction errors, from initial_threshold_m until enough motion.
   // Pairing beyond [local_map3d] voxel_m is not searched (27 voxels at most).
@@ -48,6 +50,7 @@ struct LidarOdometry3DParams {
     if (max_threshold_m < min_threshold_m) throw config::InvalidParam("max_threshold_m", "must be >= min_threshold_m");
     matcher.validate();
     local_map.validate();
+    guess_search.validate();
   }
 };
 
@@ -69,6 +72,8 @@ class LidarOdometry3D {
   const LocalMap3D& localMap() const { return map_; }
   const Eigen::Isometry3d& pose() const { return T_odom_base_; }
   double pairingDistance() const;
+  /// The wide-basin search of the last update (guess_search).
+  const GuessSearch3DResult& lastGuessSearch() const { return last_search_; }
 
  private:
   void adaptThreshold(const Eigen::Isometry3d& predicted, const Eigen::Isometry3d& estimated);
@@ -82,6 +87,7 @@ class LidarOdometry3D {
   std::optional<double> last_stamp_s_;
   double error_sum2_ = 0;  ///< adaptive threshold statistics
   int error_count_ = 0;
+  GuessSearch3DResult last_search_;
 };
 
 }  // namespace slamnav::odometry3d
