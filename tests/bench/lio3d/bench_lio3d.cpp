@@ -207,7 +207,8 @@ int main(int argc, char** argv) {
       fs::create_directories(out);
       const std::string ini = out + ".ini";
       std::ofstream(ini) << variant(c.imu, c.gnss, c.loop, c.wheel, c.at_start);
-      fs::remove(out + "/report.json");
+      fs::remove(out + "/report.json");  // a failed run must not score the last run's outputs
+      fs::remove(out + "/trajectory.tum");
       const int rc = run("map --config " + ini + " --input " + jb.log + " --out " + out);
       const std::string rep = read(out + "/report.json");
       r.config = c.name;
