@@ -130,3 +130,54 @@ TEST(Lio3DCorridor, StaysWithinABoundAlongTheAxis) {
   EXPECT_EQ(report.find("\"wheel_factors\": 0,"), std::string::npos) << report;
   EXPECT_TRUE(fs::exists(out + "/degeneracy.csv"));
 }
+
+// A short loop back past the start with the loop search as shipped (every 2nd keyframe, the last
+// candidate submap reused, 1 m query voxel) except [loop3d] min_separation_s = 10 (the run is 28 s)
+// and only 5 keyframe clouds in memory: the loop is found and verified against keyframe clouds read
+// back from the spill file, the in-memory part stays within those 5 clouds, and the loop keeps the
+// trajectory within the ground-truth bound.
+TEST(Lio3DLoop, ClosesTheLoopWithSpilledKeyframeClouds) {
+  const std::string dir = tmp() + "/lio3d_loop";
+  fs::create_directories(dir);
+  const std::string log = dir + "/loop.rawlog";
+  ASSERT_EQ(run("simulate --scenario " + std::string(SLAMNAV_SOURCE_DIR) + "/tests/integration/slam3d/short-loop.ini --out " +
+                log),
+            0);
+  std::istringstream in(read(std::string(SLAMNAV_SOURCE_DIR) + "/ini/lio-3d.ini"));
+  std::ostringstream ini;
+  std::string line, section;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line[0] == '[') section = line;
+    if (section == "[loop3d]" && line.rfind("min_separation_s =", 0) == 0) line = "min_separation_s = 10";
+    if (section == "[lio3d]" && line.rfind("keyframe_clouds_in_memory =", 0) == 0) line = "keyframe_clouds_in_memory = 5";
+    ini << line << "\n";
+  }
+  std::ofstream(dir + "/loop.ini") << ini.str();
+  const std::string out = dir + "/map";
+  ASSERT_EQ(run("map --config " + dir + "/loop.ini --input " + log + " --out " + out), 0);
+  const std::string report = read(out + "/report.json");
+  auto number = [&](const std::string& key) {
+    const auto at = report.find("\"" + key + "\": ");
+    return at == std::string::npos ? -1.0 : std::stod(report.substr(at + key.size() + 4));
+  };
+  // Measured: 37 searches, 7 candidates, 7 accepted (queries 62..74 against keyframes 0 and 6).
+  EXPECT_GE(number("loops_accepted"), 3.0) << report;
+  EXPECT_EQ(number("loops_rejected"), 0.0) << report;
+  // 76 keyframes of ~12 k points: 3.5 MiB in all, 0.2 in memory (5 clouds), the rest spilled.
+  const double total = number("keyframe_cloud_mib"), in_memory = number("keyframe_cloud_mib_in_memory");
+  const double keyframes = number("keyframes");
+  ASSERT_GT(keyframes, 20.0);
+  EXPECT_LE(in_memory, 5.0 * total / keyframes * 2.0) << "more than 5 keyframe clouds kept in memory";
+  EXPECT_NEAR(number("keyframe_cloud_mib_spilled"), total - in_memory, 1e-3);
+  const eval::Trajectory est = eval::readTum(out + "/trajectory.tum");
+  const eval::Trajectory gt = eval::readTum(log + ".gt.tum");
+  ASSERT_EQ(est.size(), gt.size());
+  eval::AteParams p;
+  p.alignment = eval::Alignment::Se3;
+  const eval::AteResult ate = eval::computeAte(est, gt, p);
+  ASSERT_TRUE(ate.ok());
+  std::printf("loop: SE(3) ATE %.4f m\n", ate.translation_m.rmse);
+  EXPECT_LT(ate.translation_m.rmse, 0.1);  // measured 0.041 m
+  EXPECT_TRUE(fs::exists(out + "/map.pcd"));
+  EXPECT_GT(fs::file_size(out + "/map.pcd"), 100000u);  // the map is built from the spilled clouds too
+}
