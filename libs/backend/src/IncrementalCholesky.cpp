@@ -247,6 +247,19 @@ bool IncrementalCholesky::eliminateColumn(int j, const Assemble& assemble) {
   return true;
 }
 
+bool IncrementalCholesky::solveColumn(int j, std::vector<Eigen::VectorXd>& delta, double wildfire) const {
+  const Column& c = col_[j];
+  const int dj = dim_[j], ld = c.off.back();
+  const CMapM L(c.val.data(), ld, dj, Stride(ld));
+  Vec rhs = y_[j];
+  for (std::size_t r = 1; r < c.rows.size(); ++r)
+    subtractProduct(rhs, c.val.data() + c.off[r], ld, dim_[c.rows[r]], dj, delta[c.rows[r]], true);
+  L.topRows(dj).triangularView<Eigen::Lower>().transpose().solveInPlace(rhs);
+  const bool changed = delta[j].size() != dj || (rhs - delta[j]).cwiseAbs().maxCoeff() > wildfire;
+  delta[j] = rhs;
+  return changed;
+}
+
 std::vector<int> IncrementalCholesky::backSubstitute(std::vector<Eigen::VectorXd>& delta, double wildfire) {
   if (mode_ == EliminationMode::Cliques) return backSubstituteCliques(delta, wildfire);
   using Item = std::pair<std::int64_t, int>;  // (order key, variable): latest first
@@ -260,17 +273,8 @@ std::vector<int> IncrementalCholesky::backSubstitute(std::vector<Eigen::VectorXd
   while (!queue.empty()) {
     const int j = queue.top().second;
     queue.pop();
-    const Column& c = col_[j];
-    const int dj = dim_[j], ld = c.off.back();
-    const CMapM L(c.val.data(), ld, dj, Stride(ld));
-    Vec rhs = y_[j];
-    for (std::size_t r = 1; r < c.rows.size(); ++r)
-      subtractProduct(rhs, c.val.data() + c.off[r], ld, dim_[c.rows[r]], dj, delta[c.rows[r]], true);
-    L.topRows(dj).triangularView<Eigen::Lower>().transpose().solveInPlace(rhs);
-    const Vec& d = rhs;
     // A descendant's Δ depends on the Δ of its rows, not on their L columns: propagate only a change of Δ_j.
-    const bool propagate = delta[j].size() != dj || (d - delta[j]).cwiseAbs().maxCoeff() > wildfire;
-    delta[j] = d;
+    const bool propagate = solveColumn(j, delta, wildfire);
     solved.push_back(j);
     if (!propagate) continue;
     for (const RowEntry& e : rowlist_[j])

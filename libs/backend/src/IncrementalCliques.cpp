@@ -270,15 +270,7 @@ std::vector<int> IncrementalCholesky::backSubstituteCliques(std::vector<Eigen::V
     queue.pop();
     for (auto it = c.cols.rbegin(); it != c.cols.rend(); ++it) {
       const int j = *it;
-      const Column& col = col_[j];
-      const int dj = dim_[j], ld = col.off.back();
-      const CMapM L(col.val.data(), ld, dj, Stride(ld));
-      Vec rhs = y_[j];
-      for (std::size_t r = 1; r < col.rows.size(); ++r)
-        subtractProduct(rhs, col.val.data() + col.off[r], ld, dim_[col.rows[r]], dj, delta[col.rows[r]], true);
-      L.topRows(dj).triangularView<Eigen::Lower>().transpose().solveInPlace(rhs);
-      if (delta[j].size() != dj || (rhs - delta[j]).cwiseAbs().maxCoeff() > wildfire) mark_[j] = mark_stamp_;
-      delta[j] = rhs;
+      if (solveColumn(j, delta, wildfire)) mark_[j] = mark_stamp_;
       solved.push_back(j);
     }
     for (int d : c.children) {

@@ -129,6 +129,9 @@ class IncrementalCholesky {
   bool eliminate(std::vector<int> set, const std::vector<int>& last, const Assemble& assemble);
   bool eliminateCliques(std::vector<int> set, const std::vector<int>& last, const Assemble& assemble);
   std::vector<int> backSubstituteCliques(std::vector<Eigen::VectorXd>& delta, double wildfire);
+  /// Δ_j = L_jjᵀ⁻¹ (y_j − Σ_r L_rjᵀ Δ_r) into delta[j]; true when it changed by more than `wildfire`
+  /// (or had no value yet): the back-substitution step both modes share.
+  bool solveColumn(int j, std::vector<Eigen::VectorXd>& delta, double wildfire) const;
   int newClique();
   std::vector<int> orderSet(const std::vector<int>& set, const std::vector<int>& last,
                             const std::vector<SepList>& orphans) const;
