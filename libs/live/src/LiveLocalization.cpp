@@ -4,9 +4,9 @@
 #include <mrpt/obs/CObservationOdometry.h>
 
 #include <cstdio>
-#include <ctime>
 
 #include "slamnav/common/AtomicFile.h"
+#include "slamnav/common/ThreadCpuClock.h"
 #include "slamnav/eval/TumFile.h"
 #include "slamnav/odometry/ScanConversion.h"
 #include "slamnav/odometry/ScanPreprocessor.h"
@@ -16,12 +16,6 @@
 
 namespace slamnav::live {
 namespace {
-
-double threadCpuMs() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
 
 }  // namespace
 
@@ -59,7 +53,7 @@ void LiveLocalization::add(const io::Measurement& m) {
 void LiveLocalization::addScan(const io::Measurement& m) {
   auto scan = std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(m.obs);
   if (!scan) return;
-  const double cpu0 = threadCpuMs();
+  const double cpu0 = common::threadCpuMs();
   odometry::PolarScan polar = odometry::toPolarScan(*scan);
   polar.stamp_s = m.stamp_s;
   odometry::PreprocessParams pp;
@@ -82,7 +76,7 @@ void LiveLocalization::addScan(const io::Measurement& m) {
   // The navigator's obstacles: every return (as the simulator's senseObstacles gives), not the decimated set.
   pp.decimation = "none";
   scan_points_ = odometry::preprocessScan(polar, pp);
-  const double cpu = threadCpuMs() - cpu0;
+  const double cpu = common::threadCpuMs() - cpu0;
 
   ++stats_.scans;
   stats_.cpu_ms_sum += cpu;

@@ -2,8 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 
+#include "slamnav/common/ThreadCpuClock.h"
 #include "slamnav/live/LiveLocalization.h"
 #include "slamnav/live/SimBase.h"
 #include "slamnav/navigation/Navigator.h"
@@ -17,12 +17,6 @@ namespace {
 
 /// A goal waits this long for a localized pose before it fails.
 constexpr double kWaitForLocalizationS = 30.0;
-
-double threadCpuMs() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
 
 double distanceTo(const common::Pose2& p, const LiveGoal& g) { return std::hypot(p.x - g.x, p.y - g.y); }
 
@@ -135,9 +129,9 @@ void LiveNavigation::step(double now_s) {
   }
   if (!active_) startGoal(now_s);
   if (!active_) return;
-  const double cpu0 = threadCpuMs();
+  const double cpu0 = common::threadCpuMs();
   const navigation::NavOutput out = nav_->step();
-  const double cpu = threadCpuMs() - cpu0;
+  const double cpu = common::threadCpuMs() - cpu0;
   ++timings_.cycles;
   timings_.cpu_ms_sum += cpu;
   timings_.cpu_ms_max = std::max(timings_.cpu_ms_max, cpu);

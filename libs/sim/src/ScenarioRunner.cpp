@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <sstream>
 
@@ -13,6 +12,7 @@
 #include "RunRecorder.h"
 #include "slamnav/common/AtomicFile.h"
 #include "slamnav/common/Json.h"
+#include "slamnav/common/ThreadCpuClock.h"
 #include "slamnav/sim/OptimalPath.h"
 
 namespace slamnav::sim {
@@ -23,12 +23,6 @@ std::optional<double> RunResult::pathRatio() const {
 }
 
 namespace {
-
-double threadCpuMs() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
 
 // The simulated world: the prior map with the scenario's unmapped boxes drawn
 // in (the navigator and the localizer keep the prior map).
@@ -298,18 +292,18 @@ NavStatus drive(const Scenario& s, Simulator& sim, SimRobotInterface& robot, Nav
     sim.scan();
     if (rawlog) rawlog->record(sim);
     if (robot.source() == PoseSource::Localization) {
-      const double l0 = threadCpuMs();
+      const double l0 = common::threadCpuMs();
       robot.updateLocalization();
-      m.localization(sim, robot, threadCpuMs() - l0, dt);
+      m.localization(sim, robot, common::threadCpuMs() - l0, dt);
       const auto& r = robot.localization();
       if (r.lost_event) m.events.push_back({sim.time(), "localization lost"});
       if (r.relocalized) m.events.push_back({sim.time(), "relocalized"});
       if (!r.relocalization_failure.empty())
         m.events.push_back({sim.time(), "relocalization failed: " + r.relocalization_failure});
     }
-    const double t0 = threadCpuMs();
+    const double t0 = common::threadCpuMs();
     status = nav.step();
-    m.cycle(threadCpuMs() - t0);
+    m.cycle(common::threadCpuMs() - t0);
     if (std::fmod(sim.time() + 1e-9, obstacle_snapshot_s) < dt)
       for (const auto& shape : sim.obstacleShapesNow()) m.drawing.obstacles.push_back(shape);
     if (status.state != NavState::Running) break;

@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 
 #include "slamnav/backend/RobustKernel.h"
+#include "slamnav/common/ThreadCpuClock.h"
 #include "slamnav/odometry3d/Deskew.h"
 #include "slamnav/odometry3d/Preprocess3D.h"
 #include "slamnav/odometry3d/Target3D.h"
@@ -21,12 +21,6 @@ using odometry3d::Cloud3;
 namespace {
 constexpr std::size_t kMaxWarnings = 50;
 constexpr double kVelocityWindowS = 0.3;
-
-double threadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
 
 KeyframeGraph3DParams graphParams(const Lio3DConfig& c) {
   KeyframeGraph3DParams g;
@@ -171,7 +165,7 @@ void Lio3D::drain(bool all) {
 
 SweepResult Lio3D::processSweep(const Cloud3& sweep) {
   const auto t_start = std::chrono::steady_clock::now();
-  const double cpu_start = threadCpuSeconds();
+  const double cpu_start = common::threadCpuSeconds();
   ++stats_.sweeps;
   const double stamp = sweep.stamp_s;
   if (!first_sweep_s_) first_sweep_s_ = stamp;
@@ -185,13 +179,7 @@ SweepResult Lio3D::processSweep(const Cloud3& sweep) {
   // sweep's middle (or its start); the pipeline's poses stay at the sweep stamp (its start):
   // T(stamp) = T(stamp + t_ref) * motion(t_ref)^-1.
   auto& stage = stats_.stage_cpu_s;
-  double cpu_mark = threadCpuSeconds();
-  // Adds the CPU time since the last mark to one stage.
-  auto lap = [&cpu_mark](double& acc) {
-    const double now = threadCpuSeconds();
-    acc += now - cpu_mark;
-    cpu_mark = now;
-  };
+  common::CpuLaps laps;
   Cloud3 deskewed = sweep;
   double t_ref = 0.0;
   Eigen::Isometry3d M_ref = Eigen::Isometry3d::Identity();  // T_stamp_base(t_ref)
@@ -205,10 +193,10 @@ SweepResult Lio3D::processSweep(const Cloud3& sweep) {
       deskewed = odometry3d::deskew(sweep, motion);
     }
   }
-  lap(stage.deskew);
+  laps.lap(stage.deskew);
   Cloud3 cloud = odometry3d::preprocess(deskewed, cfg_.preprocess);
   cloud.stamp_s = stamp + t_ref;
-  lap(stage.preprocess);
+  laps.lap(stage.preprocess);
 
   // Prediction: constant velocity, the rotation from the gyro and the translation from the wheels
   // when they cover the interval.
@@ -231,7 +219,7 @@ SweepResult Lio3D::processSweep(const Cloud3& sweep) {
     }
   }
   const odometry3d::Registration3DResult r = odo_.update(cloud, pred * M_ref, prior);
-  lap(stage.registration);
+  laps.lap(stage.registration);
   const bool first = !prev_stamp_s_;
   const bool registered = r.converged || first;
   if (!registered) ++stats_.registration_failures;
@@ -286,10 +274,10 @@ SweepResult Lio3D::processSweep(const Cloud3& sweep) {
     out.T_map_base = T;
   } else {
     if (selector_.decide(stamp, T, v_odom_.norm())) {
-      lap(stage.other);
+      laps.lap(stage.other);
       addKeyframe(t_ref != 0.0 ? odometry3d::transformCloud(cloud, M_ref) : cloud, T, stamp);
       out.keyframe = true;
-      cpu_mark = threadCpuSeconds();  // addKeyframe timed its own stages
+      laps.restart();  // addKeyframe timed its own stages
     }
     const std::size_t kf = kf_T_odom_.size() - 1;
     if (kf == 0 && !before_first_kf_.empty()) {
@@ -300,9 +288,9 @@ SweepResult Lio3D::processSweep(const Cloud3& sweep) {
     out.T_map_base = graph_->pose(kf) * sweeps_.back().T_kf_base;
   }
   out.local_map_points = odo_.localMapSize();
-  lap(stage.other);
+  laps.lap(stage.other);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  out.cpu_seconds = threadCpuSeconds() - cpu_start;
+  out.cpu_seconds = common::threadCpuSeconds() - cpu_start;
   stats_.sweep_seconds_sum += out.seconds;
   stats_.sweep_cpu_seconds_sum += out.cpu_seconds;
   stats_.sweep_seconds_max = std::max(stats_.sweep_seconds_max, out.seconds);
@@ -314,7 +302,7 @@ SweepResult Lio3D::processSweep(const Cloud3& sweep) {
 }
 
 void Lio3D::addKeyframe(const Cloud3& cloud, const Eigen::Isometry3d& T_odom_base, double stamp_s) {
-  const double cpu0 = threadCpuSeconds();
+  const double cpu0 = common::threadCpuSeconds();
   const std::size_t k = kf_T_odom_.size();
   std::optional<imu::PreintegratedImu> pre;
   Eigen::Isometry3d guess = T_map_odom0_ * T_odom_base, rel = Eigen::Isometry3d::Identity();
@@ -363,7 +351,7 @@ void Lio3D::addKeyframe(const Cloud3& cloud, const Eigen::Isometry3d& T_odom_bas
   processGnss();
   graph_->update();
   if (cfg_.lio.use_imu && cfg_.lio.imu_factors) bias_ = graph_->bias(k);
-  stats_.stage_cpu_s.keyframe += threadCpuSeconds() - cpu0;
+  stats_.stage_cpu_s.keyframe += common::threadCpuSeconds() - cpu0;
   if (cfg_.lio.loop_closure && k > 0 && k >= last_loop_kf_ + std::size_t(cfg_.loop.every_keyframes)) searchLoop(k);
 }
 
@@ -428,12 +416,7 @@ void Lio3D::searchLoop(std::size_t k) {
   last_loop_kf_ = k;
   ++stats_.loop_searches;
   auto& stage = stats_.stage_cpu_s;
-  double cpu_mark = threadCpuSeconds();
-  auto lap = [&cpu_mark](double& acc) {
-    const double now = threadCpuSeconds();
-    acc += now - cpu_mark;
-    cpu_mark = now;
-  };
+  common::CpuLaps laps;
   const Eigen::Isometry3d Tk = graph_->pose(k);
   double radius = cfg_.loop.search_radius_m;
   if (const auto m = graph_->marginal(k)) radius += 3.0 * std::sqrt(std::max(0.0, m->topLeftCorner<3, 3>().trace()));
@@ -448,10 +431,10 @@ void Lio3D::searchLoop(std::size_t k) {
     }
   }
   if (!best) {
-    lap(stage.loop_search);
+    laps.lap(stage.loop_search);
     return;
   }
-  lap(stage.loop_search);
+  laps.lap(stage.loop_search);
   ++stats_.loop_candidates;
   // Submap of the candidate's neighbours in the candidate's frame; a candidate near the last one's
   // centre reuses that submap (a revisit matches consecutive candidates: one build, not one each).
@@ -475,9 +458,9 @@ void Lio3D::searchLoop(std::size_t k) {
   Cloud3 query;
   query.xyz = kf_clouds_.get(k);
   if (cfg_.loop.query_voxel_m > 0) query = odometry3d::voxelDownsample(query, cfg_.loop.query_voxel_m);
-  lap(stage.loop_submap);
+  laps.lap(stage.loop_submap);
   const odometry3d::Registration3DResult r = loop_matcher_->align(query, *loop_submap_, guess);
-  lap(stage.loop_align);
+  laps.lap(stage.loop_align);
   LoopRecord rec;
   rec.query = k;
   rec.candidate = j;
@@ -502,7 +485,7 @@ void Lio3D::searchLoop(std::size_t k) {
     ++stats_.loops_rejected;
   }
   loop_records_.push_back(rec);
-  lap(stage.loop_solve);
+  laps.lap(stage.loop_solve);
 }
 
 void Lio3D::finish() {

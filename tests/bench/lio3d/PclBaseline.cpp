@@ -1,25 +1,17 @@
 #include "PclBaseline.h"
 
-#include <time.h>
 
 #include <algorithm>
 #include <vector>
 
 #include "PclOdometry.h"
+#include "slamnav/common/ThreadCpuClock.h"
 #include "slamnav/io/CloudPoints.h"
 #include "slamnav/io/MeasurementStream.h"
 #include "slamnav/odometry3d/Cloud3.h"
 #include "slamnav/odometry3d/Preprocess3D.h"
 
 namespace slamnav::bench {
-
-namespace {
-double threadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
-}  // namespace
 
 PclBaselineResult runPclBaseline(const std::string& rawlog, const std::string& method) {
   PclBaselineResult out;
@@ -33,14 +25,14 @@ PclBaselineResult runPclBaseline(const std::string& rawlog, const std::string& m
     if (label.empty()) label = m->label;
     if (m->label != label) continue;
     io::TimedCloud tc = io::timedCloudInSensorFrame(*m);
-    const double t0 = threadCpuSeconds();  // after the decode, as ours
+    const double t0 = common::threadCpuSeconds();  // after the decode, as ours
     if (tc.xyz.cols() == 0) continue;
     odometry3d::Cloud3 c;
     c.xyz = std::move(tc.xyz);
     c.stamp_s = m->stamp_s;
     const odometry3d::Cloud3 p = odometry3d::preprocess(odometry3d::transformCloud(c, m->T_base_sensor), pre);
     const Eigen::Isometry3d T = odo.update(p.xyz);
-    secs.push_back(threadCpuSeconds() - t0);
+    secs.push_back(common::threadCpuSeconds() - t0);
     ++out.sweeps;
     if (!odo.lastConverged()) ++out.failed;
     eval::StampedPose sp;

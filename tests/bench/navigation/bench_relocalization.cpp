@@ -8,7 +8,6 @@
 // <!-- relocalization --> section of docs/benchmarks.md.
 #include <mrpt/obs/CObservation2DRangeScan.h>
 
-#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -20,6 +19,7 @@
 
 #include "slamnav/common/Error.h"
 #include "slamnav/common/MarkedSection.h"
+#include "slamnav/common/ThreadCpuClock.h"
 #include "slamnav/config/Loader.h"
 #include "slamnav/navigation/GlobalRelocalizer.h"
 #include "slamnav/navigation/NavigatorParams.h"
@@ -41,12 +41,6 @@ struct Variant {
   double fov_deg, range_m;
   int boxes;  ///< unmapped 0.6 m boxes dropped 1-4 m around the robot
 };
-
-double threadCpuMs() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
 
 struct Tally {
   int ok = 0, wrong = 0, failed = 0, n = 0;
@@ -132,9 +126,9 @@ int main(int argc, char** argv) {
         pp.voxel_size_m = shipped.scan_voxel_m;
         const odometry::Points2 points = odometry::preprocessScan(odometry::toPolarScan(*obs), pp);
         for (int which = 0; which < 2; ++which) {
-          const double t0 = threadCpuMs();
+          const double t0 = common::threadCpuMs();
           const auto r = navigation::relocalize(points, *map, which == 0 ? single : shipped);
-          const double ms = threadCpuMs() - t0;
+          const double ms = common::threadCpuMs() - t0;
           const bool right = (r.T_map_base.translation() - T.translation()).norm() < 0.3 &&
                              std::abs(common::wrapAngle(r.T_map_base.yaw - T.yaw)) < 5 * M_PI / 180;
           (which == 0 ? tallies[v].first : tallies[v].second).add(r.ok(), right, ms);

@@ -12,9 +12,9 @@
 #include <sstream>
 
 #include "../../unit/odometry/CarmenLog.h"
-#include "CpuClock.h"
 #include "MrptIcp.h"
 #include "slamnav/common/MarkedSection.h"
+#include "slamnav/common/ThreadCpuClock.h"
 #include "slamnav/odometry/LidarOdometry.h"
 #include "slamnav/odometry/ScanPreprocessor.h"
 
@@ -80,11 +80,11 @@ using MatchFn = std::function<std::pair<common::Pose2, bool>(const Pair&)>;
 
 Stats run(const std::string& name, const std::vector<Pair>& pairs, const MatchFn& fn) {
   Stats s{name, {}, {}, 0, 0};
-  const double t0 = bench::threadCpuSeconds();
+  const double t0 = common::threadCpuSeconds();
   std::vector<std::pair<common::Pose2, bool>> res;
   res.reserve(pairs.size());
   for (const auto& p : pairs) res.push_back(fn(p));
-  s.seconds = bench::threadCpuSeconds() - t0;
+  s.seconds = common::threadCpuSeconds() - t0;
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     const common::Pose2 e = common::between(pairs[i].truth, res[i].first);
     s.et.push_back(std::hypot(e.x, e.y));

@@ -4,8 +4,8 @@
 #include <sstream>
 
 #include "../../unit/odometry/CarmenLog.h"
-#include "CpuClock.h"
 #include "MrptIcpSlam.h"
+#include "slamnav/common/ThreadCpuClock.h"
 #include "slamnav/odometry/LidarOdometry.h"
 #include "slamnav/odometry/ScanPreprocessor.h"
 
@@ -48,11 +48,11 @@ std::string runLog(const std::string& label, const std::string& log_path, const 
   for (std::size_t i = 0; i < scans.size(); ++i) {
     std::optional<common::Pose2> inc;
     if (i > 0) inc = common::between(scans[i - 1].T_odom_base, scans[i].T_odom_base);
-    const double t0 = bench::threadCpuSeconds();
+    const double t0 = common::threadCpuSeconds();
     const OdometryResult r = odo.registerFrame(preprocessScan(test::toPolar(scans[i]), pre), scans[i].stamp_s, inc);
-    const double t1 = bench::threadCpuSeconds();
+    const double t1 = common::threadCpuSeconds();
     const common::Pose2 p = mrpt.process(scans[i].ranges_m, pre.max_range_m, scans[i].stamp_s, inc);
-    const double t2 = bench::threadCpuSeconds();
+    const double t2 = common::threadCpuSeconds();
     t_ours += t1 - t0;
     t_peer += t2 - t1;
     const auto g = gt.find(scans[i].stamp_s);

@@ -22,6 +22,7 @@
 #include "Sequence3D.h"
 #include "slamnav/common/MarkedSection.h"
 #include "slamnav/common/PeakMemory.h"
+#include "slamnav/common/ThreadCpuClock.h"
 #include "slamnav/odometry3d/Deskew.h"
 #include "slamnav/odometry3d/LidarOdometry3D.h"
 #include "slamnav/odometry3d/Preprocess3D.h"
@@ -38,11 +39,6 @@ using namespace slamnav::odometry3d;
 using bench::Sequence3D;
 
 namespace {
-double threadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
 double rssMiB() {
   std::ifstream in("/proc/self/status");
   std::string k;
@@ -94,9 +90,9 @@ Run runOne(const std::string& name, const Sequence3D& seq, Step step) {
   r.name = name;
   const double rss0 = rssMiB();
   for (const Cloud3& c : seq.sweeps) {
-    const double t0 = threadCpuSeconds();
+    const double t0 = common::threadCpuSeconds();
     const Outcome o = step(c);
-    r.ms.push_back(1000 * (threadCpuSeconds() - t0));
+    r.ms.push_back(1000 * (common::threadCpuSeconds() - t0));
     const std::size_t k = r.poses.size();
     if (g_trace && k > 0 && seq.hasTruth()) {
       const Eigen::Isometry3d dg = seq.T_world_base[k - 1].inverse() * seq.T_world_base[k];
@@ -312,12 +308,12 @@ std::string realSweepTable(const std::string& path) {
   m.kind = io::SensorKind::Cloud3D;
   m.stamp_s = mrpt::Clock::toDouble(obs->timestamp);
   constexpr int kReps = 50;
-  double t0 = threadCpuSeconds();
+  double t0 = common::threadCpuSeconds();
   io::TimedCloud ours;
   for (int k = 0; k < kReps; ++k) ours = io::timedCloudInSensorFrame(m);
-  const double ours_ms = 1000 * (threadCpuSeconds() - t0) / kReps;
+  const double ours_ms = 1000 * (common::threadCpuSeconds() - t0) / kReps;
   std::size_t mrpt_points = 0;
-  t0 = threadCpuSeconds();
+  t0 = common::threadCpuSeconds();
   for (int k = 0; k < kReps; ++k) {
     mrpt::obs::CObservationVelodyneScan v = *obs;
     mrpt::obs::CObservationVelodyneScan::TGeneratePointCloudParameters gp;
@@ -325,7 +321,7 @@ std::string realSweepTable(const std::string& path) {
     v.generatePointCloud(gp);
     mrpt_points = v.point_cloud.size();
   }
-  const double mrpt_ms = 1000 * (threadCpuSeconds() - t0) / kReps;
+  const double mrpt_ms = 1000 * (common::threadCpuSeconds() - t0) / kReps;
   std::set<float> times(ours.time_s.begin(), ours.time_s.end());
   o << "**real VLP-16 sweep** (" << path << ", " << obs->scan_packets.size() << " packets; the log holds one sweep)\n\n"
     << "| decoder | points | distinct point times | ms / sweep |\n|---|---|---|---|\n"
@@ -351,9 +347,9 @@ std::string realSweepTable(const std::string& path) {
        "0.2 m voxels (" << a.size() << " / " << b.size() << " points):\n\n"
     << "| method | error cm | error deg | ms |\n|---|---|---|---|\n";
   auto row = [&](const std::string& name, const std::function<Eigen::Isometry3d()>& f) {
-    const double c0 = threadCpuSeconds();
+    const double c0 = common::threadCpuSeconds();
     const Eigen::Isometry3d T = f();
-    const double ms = 1000 * (threadCpuSeconds() - c0);
+    const double ms = 1000 * (common::threadCpuSeconds() - c0);
     const Eigen::Isometry3d E = T_true.inverse() * T;
     o << "| " << name << " | " << fmt(100 * E.translation().norm(), 2) << " | "
       << fmt(Eigen::AngleAxisd(E.rotation()).angle() * 180 / M_PI, 3) << " | " << fmt(ms, 1) << " |\n";

@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <sstream>
 #include <vector>
 
 #include "OfficeMap.h"
+#include "slamnav/common/ThreadCpuClock.h"
 #include "slamnav/control/BackUpRecovery.h"
 #include "slamnav/control/CriticParams.h"
 #include "slamnav/control/DwaParams.h"
@@ -26,12 +26,6 @@
 namespace slamnav::bench {
 
 namespace {
-double cpuMs() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
-
 // Ideal 360-beam scan of the grid (half-cell ray marching), ranges in metres.
 planning::LaserScan2 simulateScan(const planning::OccupancyGrid& g, const common::Pose2& T, double stamp) {
   planning::LaserScan2 s;
@@ -105,11 +99,11 @@ DwaRun driveThroughOffice(const planning::Footprint& fp, const control::DwaParam
   int k = 0, stuck_cycles = 0;
   for (; k < 3000 && (T.translation() - goal).norm() > 0.25; ++k) {
     const planning::LaserScan2 scan = simulateScan(world, T, 0.1 * k);
-    double t0 = cpuMs();
+    double t0 = common::threadCpuMs();
     layer.addScan(scan);
     // The controller's 8 m rolling window (local costmap) every cycle...
     const planning::Costmap cm = layer.apply(extractWindow(base, T.translation(), 8.0), 0.1 * k);
-    run.layer_ms.push_back(cpuMs() - t0);
+    run.layer_ms.push_back(common::threadCpuMs() - t0);
     const std::vector<Eigen::Vector2d> pts = planning::echoPoints(scan, common::Pose2());  // laser at the base origin
     // ...and the whole map at 1 Hz for the blocked-path check and replanning.
     if (k % 10 == 0 || force_replan) {
@@ -128,9 +122,9 @@ DwaRun driveThroughOffice(const planning::Footprint& fp, const control::DwaParam
       T = control::rollout(T, v, 0.1, 0.1).poses.back();
       continue;
     }
-    t0 = cpuMs();
+    t0 = common::threadCpuMs();
     const control::ControlResult r = dwa.computeCommand({T, v, path, cm, pts});
-    run.dwa_ms.push_back(cpuMs() - t0);
+    run.dwa_ms.push_back(common::threadCpuMs() - t0);
     run.trajectories += r.evaluated;
     run.no_legal += r.status != control::ControlStatus::Ok;
     stuck_cycles = r.status == control::ControlStatus::Ok ? 0 : stuck_cycles + 1;

@@ -1,13 +1,13 @@
 // Planning-time and path-length comparison, one table row per query.
 #include "PlannerBench.h"
 
-#include <ctime>
 #include <cstdio>
 #include <deque>
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/nav/planners/PlannerSimple2D.h>
 #include <sstream>
 
+#include "slamnav/common/ThreadCpuClock.h"
 #include "slamnav/planning/AStarPlanner.h"
 #include "slamnav/planning/InflationLayer.h"
 #include "slamnav/planning/MrptGridAdapter.h"
@@ -16,16 +16,9 @@
 namespace slamnav::bench {
 
 namespace {
-// CPU time of this thread: the benchmark machine is shared, so wall time
-// measures the neighbours as much as the planners.
-double threadCpuMs() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
 struct Stopwatch {
-  double t0 = threadCpuMs();
-  double ms() const { return threadCpuMs() - t0; }
+  double t0 = common::threadCpuMs();
+  double ms() const { return common::threadCpuMs() - t0; }
 };
 
 double polylineLength(const std::deque<mrpt::math::TPoint2D>& p) {
