@@ -3,13 +3,21 @@
 // Reports ATE, the Kümmerle relations error (ACES), scans/s, peak RSS and the
 // ratios to icp-slam, and writes the table into docs/benchmarks.md.
 //
-//   build/bin/bench_slam2d [--only NAME] [--work DIR]
+// Each timed method runs --repeats times (default 3) back to back; the rate is
+// the best run's (least CPU) for both, the spread column gives the slowest and
+// fastest rate. Every repeat must write the same trajectory byte for byte
+// (deterministic output): if not, the bench says which and exits 2.
+//
+//   build/bin/bench_slam2d [--only NAME] [--work DIR] [--repeats N]
 #include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/obs/CRawlog.h>
 #include <mrpt/serialization/CArchive.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -48,7 +56,10 @@ std::vector<Dataset> datasets() {
 struct Row {
   std::string method;
   std::size_t scans = 0;
-  ChildResult run;
+  ChildResult run;                     ///< the best repeat (least CPU)
+  double cpu_min_s = 0, cpu_max_s = 0;  ///< over the repeats
+  int repeats = 0;
+  std::string nondeterministic;  ///< which repeat's trajectory differed from the first, if any
   std::optional<double> ate_m, rel_t_mean, rel_t_std, rel_r_mean, rel_r_std;
 };
 
@@ -116,7 +127,37 @@ std::string icpSlamIni(const std::string& rawlog) {
   return out.str();
 }
 
-std::vector<Row> runDataset(const Dataset& d, const std::string& work) {
+std::string fileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// Runs `argv` `repeats` times in `cwd`; keeps the least-CPU run and checks that
+// every repeat wrote the same `output` file as the first one.
+void timeRepeats(Row& row, int repeats, const std::vector<std::string>& argv, const std::string& cwd,
+                 const std::string& log_prefix, const std::string& output) {
+  std::string first;
+  bool failed = false;
+  for (int i = 0; i < repeats; ++i) {
+    fs::remove(output);
+    const ChildResult r = runChild(argv, cwd, log_prefix + "." + std::to_string(i) + ".log");
+    const std::string bytes = fileBytes(output);
+    if (i == 0) first = bytes;
+    else if (bytes != first && row.nondeterministic.empty())
+      row.nondeterministic = "repeat " + std::to_string(i + 1) + " wrote a different " + fs::path(output).filename().string();
+    if (r.exit_code != 0) {
+      if (!failed) row.run = r;  // a failure is reported, not hidden by a faster repeat
+      failed = true;
+    } else if (!failed && (i == 0 || r.cpu_seconds < row.run.cpu_seconds)) {
+      row.run = r;
+    }
+    row.cpu_min_s = i == 0 ? r.cpu_seconds : std::min(row.cpu_min_s, r.cpu_seconds);
+    row.cpu_max_s = i == 0 ? r.cpu_seconds : std::max(row.cpu_max_s, r.cpu_seconds);
+    ++row.repeats;
+  }
+}
+
+std::vector<Row> runDataset(const Dataset& d, const std::string& work, int repeats) {
   fs::create_directories(work);
   std::vector<Row> rows;
   Row odo;
@@ -129,15 +170,16 @@ std::vector<Row> runDataset(const Dataset& d, const std::string& work) {
   std::ofstream(work + "/icp-slam.ini") << icpSlamIni(rawlog);
   Row icp;
   icp.method = "MRPT icp-slam (LM)";
-  icp.run = runChild({"icp-slam", "icp-slam.ini"}, work, work + "/icp-slam.log");
+  timeRepeats(icp, repeats, {"icp-slam", "icp-slam.ini"}, work, work + "/icp-slam",
+              work + "/icp_out/log_estimated_path.txt");
   score(icp, icpSlamTrajectory(rawlog, work + "/icp_out/log_estimated_path.txt"), d);
   rows.push_back(icp);
 
   Row ours;
   ours.method = "slamnav map";
-  ours.run = runChild({SLAMNAV_EXE, "map", "--config", kSource + "/ini/slam-2d.ini", "--input", d.log, "--out",
-                       work + "/slamnav"},
-                      work, work + "/slamnav.log");
+  timeRepeats(ours, repeats,
+              {SLAMNAV_EXE, "map", "--config", kSource + "/ini/slam-2d.ini", "--input", d.log, "--out", work + "/slamnav"},
+              work, work + "/slamnav", work + "/slamnav/trajectory.tum");
   score(ours, eval::readTum(work + "/slamnav/trajectory.tum"), d);
   rows.push_back(ours);
   return rows;
@@ -163,12 +205,22 @@ std::string tableRows(const Dataset& d, const std::vector<Row>& rows) {
     if (r.rel_t_mean)
       rel = fmt(r.rel_t_mean, "%.4f") + " ± " + fmt(r.rel_t_std, "%.4f") + " m / " + fmt(r.rel_r_mean, "%.2f") +
             " ± " + fmt(r.rel_r_std, "%.2f") + "°";
+    // Slowest–fastest rate over the repeats, and the ratio's range when
+    // each side's slowest meets the other's fastest.
+    std::string spread = "–", ratio_spread = "–";
+    if (timed && r.cpu_min_s > 0)
+      spread = fmt(static_cast<double>(r.scans) / r.cpu_max_s, "%.0f") + "–" +
+               fmt(static_cast<double>(r.scans) / r.cpu_min_s, "%.0f");
+    if (timed && &r != &icp && icp.cpu_min_s > 0 && r.cpu_min_s > 0)
+      ratio_spread = fmt((icp.cpu_min_s / icp.scans) / (r.cpu_max_s / r.scans), "%.2f") + "–" +
+                     fmt((icp.cpu_max_s / icp.scans) / (r.cpu_min_s / r.scans), "%.2f");
+    std::string note = r.run.exit_code > 0 ? "exit " + std::to_string(r.run.exit_code) : "";
+    if (!r.nondeterministic.empty()) note += (note.empty() ? "" : "; ") + std::string("NONDETERMINISTIC: ") + r.nondeterministic;
     o << "| " << d.name << " | " << r.method << " | " << r.scans << " | " << fmt(r.ate_m) << " | "
       << (r.ate_m && icp.ate_m && *icp.ate_m > 0 ? fmt(*r.ate_m / *icp.ate_m, "%.2f") : "–") << " | " << rel
-      << " | " << (timed ? fmt(rate, "%.0f") : "–") << " | " << (timed ? fmt(r.run.seconds, "%.2f") : "–") << " | "
-      << (timed && icp_rate > 0 ? fmt(rate / icp_rate, "%.2f") : "–") << " | "
-      << (timed ? fmt(r.run.peak_rss_mib, "%.0f") : "–") << " | " << (r.run.exit_code > 0 ? "exit " + std::to_string(r.run.exit_code) : "")
-      << " |\n";
+      << " | " << (timed ? fmt(rate, "%.0f") : "–") << " | " << spread << " | "
+      << (timed ? fmt(r.run.seconds, "%.2f") : "–") << " | " << (timed && icp_rate > 0 ? fmt(rate / icp_rate, "%.2f") : "–")
+      << " | " << ratio_spread << " | " << (timed ? fmt(r.run.peak_rss_mib, "%.0f") : "–") << " | " << note << " |\n";
   }
   return o.str();
 }
@@ -176,29 +228,73 @@ std::string tableRows(const Dataset& d, const std::vector<Row>& rows) {
 
 int main(int argc, char** argv) {
   std::string only, work = "/tmp/slamnav-bench-slam2d";
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (std::string(argv[i]) == "--only") only = argv[i + 1];
-    if (std::string(argv[i]) == "--work") work = argv[i + 1];
+  int repeats = 3;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::cout << "bench_slam2d [--only NAME] [--work DIR] [--repeats N]\n"
+                   "  --only NAME   only the logs whose name contains NAME (docs/benchmarks.md is then left alone)\n"
+                   "  --work DIR    scratch folder (default /tmp/slamnav-bench-slam2d)\n"
+                   "  --repeats N   timed runs per method and log, best CPU reported (default 3)\n";
+      return 0;
+    }
+    if (i + 1 >= argc) {
+      std::cerr << "bench_slam2d: " << a << " needs a value (see --help)\n";
+      return 1;
+    }
+    const std::string v = argv[++i];
+    if (a == "--only") only = v;
+    else if (a == "--work") work = v;
+    else if (a == "--repeats") {
+      repeats = std::atoi(v.c_str());
+      if (repeats < 1) {
+        std::cerr << "bench_slam2d: --repeats must be >= 1, got '" << v << "'\n";
+        return 1;
+      }
+    } else {
+      std::cerr << "bench_slam2d: unknown option " << a << " (see --help)\n";
+      return 1;
+    }
   }
+  const auto t0 = std::chrono::steady_clock::now();
   std::ostringstream table;
   table << "## 2D SLAM: slamnav map vs MRPT icp-slam\n\n"
-        << "Reproduce: `build/bin/bench_slam2d` (after `bash .ci/setup.sh`). Same default `ini/slam-2d.ini` for "
+        << "Reproduce: `build/bin/bench_slam2d` (after `bash .ci/setup.sh`; about 4 min on the idle 2-core machine). "
+           "Same default `ini/slam-2d.ini` for "
            "every log; icp-slam runs `icp-slam_demo_LM.ini` on `slamnav convert`'s rawlog of the same log. ATE: RMSE "
            "after planar alignment over every ground-truth stamp; relations: Kümmerle et al. 2009 metric (ACES). "
            "Ratios are to icp-slam (ATE: lower is better; rate: higher is better). scans/s is per CPU second of the "
            "process (user + system): the 2-core machine is shared, so wall "
-           "time, also given, depends on the neighbours' load).\n\n"
-        << "| log | method | scans | ATE m | ATE / icp-slam | relations (trans / rot) | scans/s | wall s | rate / icp-slam | "
-           "peak RSS MiB | note |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+           "time, also given, depends on the neighbours' load. icp-slam and slamnav map each run "
+        << repeats
+        << " times back to back on every log: scans/s, wall s and rate / icp-slam are the best run's (least CPU) "
+           "for both; the spreads give slowest–fastest scans/s and the ratio's range from our slowest against "
+           "icp-slam's fastest to the reverse. Every repeat wrote the same trajectory byte for byte (the bench "
+           "checks it and fails otherwise).\n\n"
+        << "| log | method | scans | ATE m | ATE / icp-slam | relations (trans / rot) | scans/s | scans/s spread | wall s | "
+           "rate / icp-slam | ratio spread | peak RSS MiB | note |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  bool deterministic = true;
   for (const Dataset& d : datasets()) {
     if (!only.empty() && d.name.find(only) == std::string::npos) continue;
     std::cerr << "bench_slam2d: " << d.name << "\n";
     std::string dir = d.name;
     for (auto& ch : dir)
       if (ch == '/') ch = '_';
-    table << tableRows(d, runDataset(d, work + "/" + dir));
+    const auto rows = runDataset(d, work + "/" + dir, repeats);
+    for (const Row& r : rows)
+      if (!r.nondeterministic.empty()) {
+        deterministic = false;
+        std::cerr << "bench_slam2d: ERROR: " << d.name << " " << r.method << ": " << r.nondeterministic << "\n";
+      }
+    table << tableRows(d, rows);
   }
   std::cout << table.str();
+  std::cerr << "bench_slam2d: "
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s wall\n";
+  if (!deterministic) {
+    std::cerr << "bench_slam2d: repeated runs disagree: docs/benchmarks.md left alone\n";
+    return 2;
+  }
   if (only.empty()) common::replaceMarkedSection(kSource + "/docs/benchmarks.md", "slam2d", table.str());
   return 0;
 }
