@@ -1,6 +1,8 @@
 #include "slamnav/slam/Slam2D.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "slamnav/odometry/MatchTarget.h"
 
@@ -113,7 +115,8 @@ std::size_t Slam2D::closeLoops(std::size_t k, double stamp_s) {
                               kf_path_m_[k] - kf_path_m_[c.keyframe], sigma_m, *loop_matcher_, wide_matcher_.get(),
                               config_.loop_closure);
     if (rec.decision.accepted) {
-      graph_.addLoop(c.keyframe, k, rec.decision.T_cand_cur, rec.decision.information);
+      rec.graph_loop = graph_.addLoop(c.keyframe, k, rec.decision.T_cand_cur, rec.decision.information);
+      record_of_loop_.push_back(loops_.size());
       ++accepted;
       ++stats_.loops_accepted;
       ++pending_loops_;
@@ -126,8 +129,60 @@ std::size_t Slam2D::closeLoops(std::size_t k, double stamp_s) {
   return accepted;
 }
 
+void Slam2D::injectLoop(std::size_t from, std::size_t to, const Pose2& T, const Eigen::Matrix3d& information,
+                        const std::string& reason) {
+  LoopRecord rec;
+  rec.current = to, rec.candidate = from, rec.stamp_s = kf_stamps_.at(to);
+  rec.decision.accepted = true, rec.decision.reason = reason, rec.decision.T_cand_cur = T;
+  rec.decision.information = information;
+  rec.graph_loop = graph_.addLoop(from, to, T, information);
+  record_of_loop_.push_back(loops_.size());
+  loops_.push_back(rec);
+  ++stats_.loop_candidates, ++stats_.loops_accepted;
+  solve();
+}
+
+std::size_t Slam2D::enforceLoopConsistency(const std::vector<Pose2>& before, const backend::OptimizerParams* batch) {
+  const GraphParams& g = config_.graph;
+  if (g.loop_max_chi2 <= 0) return 0;
+  std::size_t removed = 0;
+  for (std::uint32_t round = 0; round < g.loop_max_removals_per_solve; ++round) {
+    // Loops over the bound, worst first; the first one its neighbours do not back goes.
+    std::vector<std::pair<double, std::size_t>> over;
+    std::vector<LoopEdge2> active;
+    for (std::size_t id = 0; id < graph_.loopsAdded(); ++id) {
+      if (!graph_.loopActive(id)) continue;
+      active.push_back(graph_.loopEdge(id));
+      const double c = graph_.loopChi2(id);
+      if (c > g.loop_max_chi2) over.push_back({c, id});
+    }
+    std::sort(over.begin(), over.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    bool any = false;
+    for (const auto& [chi2, id] : over) {
+      const LoopSupport s =
+          loopSupport(graph_.loopEdge(id), active, graph_.poses(), g.loop_consistency_window_kf, g.loop_max_chi2);
+      if (!graphRejects(s)) continue;
+      LoopDecision& d = loops_[record_of_loop_[id]].decision;
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "inconsistent with the graph (chi2 %.1f > loop_max_chi2; neighbours agree %d / disagree %d; was %s)",
+                    chi2, s.consistent, s.inconsistent, d.reason.c_str());
+      d.accepted = false, d.reason = buf;
+      --stats_.loops_accepted, ++stats_.loops_rejected, ++stats_.loops_removed;
+      graph_.removeLoop(id, before, batch);
+      ++removed;
+      any = true;
+      break;
+    }
+    if (!any) break;
+  }
+  return removed;
+}
+
 void Slam2D::solve() {
+  const std::vector<Pose2> before = graph_.poses();
   graph_.update();
+  enforceLoopConsistency(before, nullptr);
   ++stats_.optimizations;
   pending_loops_ = 0;
   current_cov_.reset();  // loops shrink the uncertainty
@@ -135,15 +190,19 @@ void Slam2D::solve() {
 
 void Slam2D::finish() {
   if (graph_.loopCount() > 0) {
-    const backend::OptimizeResult r = graph_.optimize(config_.optimizer);
+    const std::vector<Pose2> before = graph_.poses();
+    backend::OptimizeResult r = graph_.optimize(config_.optimizer);
+    if (enforceLoopConsistency(before, &config_.optimizer) > 0) r = graph_.optimize(config_.optimizer);
     ++stats_.optimizations;
     stats_.final_chi2 = r.final_chi2;
     stats_.final_termination = backend::terminationName(r.termination);
   }
   const std::vector<double> w = graph_.loopWeights();
-  std::size_t next = 0;
-  for (auto& rec : loops_)
-    if (rec.decision.accepted && next < w.size()) rec.final_weight = w[next++];
+  for (std::size_t id = 0; id < w.size(); ++id) {
+    LoopRecord& rec = loops_[record_of_loop_[id]];
+    rec.final_weight = w[id];
+    rec.final_chi2 = graph_.loopChi2(id);
+  }
   if (config_.refinement.enabled && graph_.size() > 0) {
     refined_ = assembler_.assemble(graph_.poses());
     std::vector<Pose2> poses;

@@ -21,14 +21,14 @@ eval::Trajectory toTrajectory(const std::vector<StampedPose2>& poses) {
 std::string formatLoopClosures(const std::vector<LoopRecord>& loops) {
   std::ostringstream o;
   o << "stamp,current_kf,candidate_kf,distance_m,gate_m,accepted,reason,fitness_m,overlap,correction_m,"
-       "correction_deg,dx_m,dy_m,dyaw_rad,final_weight\n";
+       "correction_deg,dx_m,dy_m,dyaw_rad,final_weight,final_chi2\n";
   char buf[512];
   for (const auto& r : loops) {
     const auto& d = r.decision;
-    std::snprintf(buf, sizeof buf, "%.6f,%zu,%zu,%.3f,%.3f,%d,%s,%.4f,%.3f,%.3f,%.2f,%.4f,%.4f,%.5f,%.3f\n",
+    std::snprintf(buf, sizeof buf, "%.6f,%zu,%zu,%.3f,%.3f,%d,%s,%.4f,%.3f,%.3f,%.2f,%.4f,%.4f,%.5f,%.3f,%.3f\n",
                   r.stamp_s, r.current, r.candidate, r.distance_m, r.gate_m, d.accepted ? 1 : 0, d.reason.c_str(),
                   d.fitness_m, d.overlap, d.correction_m, d.correction_deg, d.T_cand_cur.x, d.T_cand_cur.y,
-                  d.T_cand_cur.yaw, r.final_weight);
+                  d.T_cand_cur.yaw, r.final_weight, r.final_chi2);
     o << buf;
   }
   return o.str();

@@ -48,6 +48,7 @@ common::Json Slam2DSession::report(const RunInfo& info) const {
   j["loop_candidates"] = s.loop_candidates;
   j["loops_accepted"] = s.loops_accepted;
   j["loops_rejected"] = s.loops_rejected;
+  j["loops_removed_inconsistent"] = s.loops_removed;
   j["optimizations"] = s.optimizations;
   j["scans_refined"] = s.scans_refined;
   j["final_chi2"] = s.final_chi2;

@@ -1,1 +1,2 @@
-slamnav_add_test(integration_slam SOURCES test_map_command.cpp DEPS slamnav::eval slamnav::common LABELS integration)
+slamnav_add_test(integration_slam SOURCES test_map_command.cpp test_loop_consistency.cpp
+                 DEPS slamnav::eval slamnav::common slamnav::slam slamnav::io slamnav::odometry mrpt::obs LABELS integration)

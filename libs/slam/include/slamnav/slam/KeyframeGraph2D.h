@@ -13,6 +13,7 @@
 #include "slamnav/backend/Optimizer.h"
 #include "slamnav/backend/PoseGraph.h"
 #include "slamnav/common/Pose2.h"
+#include "slamnav/slam/LoopConsistency.h"
 
 namespace slamnav::slam {
 
@@ -30,6 +31,14 @@ struct GraphParams {
   double loop_kernel_width = 1.0;
   double loop_information_scale = 0.003;  ///< matcher information is optimistic (correlated beams)
   std::uint32_t optimize_every_loops = 1; ///< solve after this many new loop edges
+  /// Global loop consistency: after a solve, a loop edge whose plain χ² (rᵀΩr, no kernel) at the
+  /// solved estimate exceeds this is one the rest of the graph disagrees with; the worst such loop is
+  /// removed and the graph re-solved without it (0 = off).
+  double loop_max_chi2 = 10;
+  std::uint32_t loop_max_removals_per_solve = 3;  ///< bound on remove + re-solve rounds per solve
+  /// ... and only when the loops between keyframes this close to its ends (its neighbours) do not
+  /// agree with it more often than not (pairwise cycle χ² ≤ loop_max_chi2; LoopConsistency.h).
+  std::uint32_t loop_consistency_window_kf = 10;
 
   template <class V>
   void visit(V& v);
@@ -44,8 +53,9 @@ class KeyframeGraph2D {
   std::size_t addKeyframe(const common::Pose2& T_map_kf);
   /// Odometry edge between consecutive keyframes, sized by the travelled distance.
   void addOdometry(std::size_t from, std::size_t to, const common::Pose2& T_from_to);
-  /// Loop edge with the matcher's information (scaled by loop_information_scale).
-  void addLoop(std::size_t from, std::size_t to, const common::Pose2& T_from_to,
+  /// Loop edge with the matcher's information (scaled by loop_information_scale); returns its loop id
+  /// (0, 1, ... in the order added; stays valid after removals).
+  std::size_t addLoop(std::size_t from, std::size_t to, const common::Pose2& T_from_to,
                const Eigen::Matrix3d& information);
 
   /// Incremental update (odometry leaves placed by composition, loops solved by
@@ -53,25 +63,47 @@ class KeyframeGraph2D {
   std::size_t update();
   /// Batch solve from the current estimate; keeps the result as the new estimate.
   backend::OptimizeResult optimize(const backend::OptimizerParams& params);
+  /// Drop loop `id` and rebuild the optimiser without it, starting from `T_map_kf` (one pose per
+  /// keyframe, e.g. the estimate before the solve that took the loop in); then re-solve
+  /// incrementally (`batch` = nullptr) or in batch with those parameters.
+  void removeLoop(std::size_t id, const std::vector<common::Pose2>& T_map_kf,
+                  const backend::OptimizerParams* batch = nullptr);
+  /// Plain χ² (rᵀΩr) of loop `id` at the current estimate; -1 when removed.
+  double loopChi2(std::size_t id) const;
+  bool loopActive(std::size_t id) const { return edges_.at(loop_edges_.at(id)).active; }
+  std::size_t loopsAdded() const { return loop_edges_.size(); }
+  /// Loop `id` as in the graph (information scaled by loop_information_scale and floored).
+  LoopEdge2 loopEdge(std::size_t id) const;
+
   /// Marginal covariance of keyframe k's position (relative to the first keyframe).
   std::optional<Eigen::Matrix2d> positionCovariance(std::size_t k);
 
   std::size_t size() const { return poses_.size(); }
-  std::size_t loopCount() const { return loop_factors_.size(); }
+  std::size_t loopCount() const;  ///< loops in the graph (added minus removed)
   const common::Pose2& pose(std::size_t k) const { return poses_.at(k); }
   const std::vector<common::Pose2>& poses() const { return poses_; }
-  /// Per loop edge: the IRLS weight of its kernel at the current estimate (1 = fully trusted).
+  /// Per loop id: the IRLS weight of its kernel at the current estimate (1 = fully trusted; -1 removed).
   std::vector<double> loopWeights() const;
-  const backend::PoseGraph& graph() const { return batch_ ? *batch_ : inc_.graph(); }
+  const backend::PoseGraph& graph() const { return batch_ ? *batch_ : inc_->graph(); }
 
  private:
   void refreshPoses(const backend::PoseGraph& g);
+  void addEdgeFactor(std::size_t edge);
+
+  struct Edge {  ///< every edge as added, so the optimiser can be rebuilt without a removed loop
+    std::size_t from = 0, to = 0;
+    Eigen::Vector3d z = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d info = Eigen::Matrix3d::Identity();
+    bool loop = false, active = true;
+    std::size_t factor = 0;  ///< index in the optimiser's graph while active
+  };
 
   GraphParams params_;
-  backend::IncrementalOptimizer inc_;
+  std::unique_ptr<backend::IncrementalOptimizer> inc_;
   std::unique_ptr<backend::PoseGraph> batch_;  ///< the graph after a batch solve (until the next change)
   std::vector<common::Pose2> poses_;
-  std::vector<std::size_t> loop_factors_;
+  std::vector<Edge> edges_;
+  std::vector<std::size_t> loop_edges_;  ///< loop id -> edge
   std::shared_ptr<const backend::RobustKernel> odom_kernel_, loop_kernel_;
 };
 
@@ -94,4 +126,13 @@ void slamnav::slam::GraphParams::visit(V& v) {
   v.field("loop_information_scale", loop_information_scale, "scale of the matcher's information on loop edges",
           config::positive());
   v.field("optimize_every_loops", optimize_every_loops, "solve after this many new loop edges", config::between(1, 1000));
+  v.field("loop_max_chi2", loop_max_chi2,
+          "global loop consistency: after a solve, remove the worst loop whose chi2 (r'Wr, no kernel) exceeds this and "
+          "re-solve without it (0 = off)",
+          config::nonNegative());
+  v.field("loop_max_removals_per_solve", loop_max_removals_per_solve, "at most this many such removals per solve",
+          config::between(1, 100));
+  v.field("loop_consistency_window_kf", loop_consistency_window_kf,
+          "... and only if the loops with both ends within this many keyframes of its ends do not mostly agree with it",
+          config::between(0, 100000));
 }

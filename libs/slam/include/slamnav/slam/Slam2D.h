@@ -22,6 +22,8 @@ struct LoopRecord {
   double distance_m = 0, gate_m = 0;
   LoopDecision decision;
   double final_weight = -1;  ///< robust-kernel weight after the final solve (-1: not in graph)
+  double final_chi2 = -1;    ///< plain χ² of its edge after the final solve (-1: not in graph)
+  std::size_t graph_loop = static_cast<std::size_t>(-1);  ///< loop id in the graph, when accepted
 };
 
 /// Per scan: how the odometry registered it (odometry.csv).
@@ -44,6 +46,7 @@ struct ScanOutcome {
 struct Slam2DStats {
   std::size_t scans = 0, keyframes = 0, registration_failures = 0;
   std::size_t loop_candidates = 0, loops_accepted = 0, loops_rejected = 0, optimizations = 0;
+  std::size_t loops_removed = 0;  ///< accepted, then removed by the graph consistency check (counted as rejected)
   std::size_t scans_refined = 0;
   double final_chi2 = 0;
   std::string final_termination;
@@ -63,6 +66,9 @@ class Slam2D {
   const std::vector<LoopRecord>& loops() const { return loops_; }
   const std::vector<ScanRecord>& scanRecords() const { return scan_records_; }
   const KeyframeGraph2D& graph() const { return graph_; }
+  /// Add a loop edge that did not come from verification (tests: a wrong loop must not break the map).
+  void injectLoop(std::size_t from_kf, std::size_t to_kf, const common::Pose2& T_from_to,
+                  const Eigen::Matrix3d& information, const std::string& reason);
   const std::vector<odometry::Points2>& keyframePoints() const { return kf_points_; }
   const Slam2DStats& stats() const { return stats_; }
 
@@ -70,6 +76,8 @@ class Slam2D {
   void addKeyframe(const common::Pose2& T_odom_base, const odometry::Points2& points, double stamp_s);
   std::size_t closeLoops(std::size_t k, double stamp_s);
   void solve();
+  /// Remove loops the solved graph disagrees with ([graph] loop_max_chi2), re-solving from `before`.
+  std::size_t enforceLoopConsistency(const std::vector<common::Pose2>& before, const backend::OptimizerParams* batch);
 
   Slam2DConfig config_;
   odometry::LidarOdometry odometry_;
@@ -83,6 +91,7 @@ class Slam2D {
   std::vector<odometry::Points2> kf_points_;
   std::vector<double> kf_path_m_, kf_stamps_;
   std::vector<LoopRecord> loops_;
+  std::vector<std::size_t> record_of_loop_;  ///< graph loop id -> index in loops_
   std::vector<ScanRecord> scan_records_;
   std::vector<odometry::Points2> scan_points_;  ///< every scan, for the final refinement
   std::vector<std::size_t> scan_keyframe_;      ///< keyframe whose submap refines each scan
