@@ -40,9 +40,10 @@ LinearSystem icpSystem(const Points2& source, const MatchTarget& target, const c
     J.leftCols<2>().setIdentity();
     J.col(2) = perp(ps);
     const Eigen::Vector2d rb = Rt * (pw - q);
-    const bool has_normal = target.hasNormal(nb->index);
+    const Eigen::Vector2d n_target = target.normal(nb->index);  // one (lazy) look-up
+    const bool has_normal = n_target.squaredNorm() > 0.5;        // = MatchTarget::hasNormal
     if (has_normal) {
-      const Eigen::Vector2d n = Rt * target.normal(nb->index);
+      const Eigen::Vector2d n = Rt * n_target;
       const Eigen::RowVector3d j = n.transpose() * J;
       const double r = n.dot(rb);
       const double w = kernel.weight(r);

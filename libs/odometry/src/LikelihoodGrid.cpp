@@ -39,8 +39,24 @@ LikelihoodGrid::LikelihoodGrid(const Points2& points, double resolution_m, doubl
       kernel[std::size_t((dy + r) * (2 * r + 1) + dx + r)] =
           float(std::exp(-0.5 * (dx * dx + dy * dy) * res_ * res_ / (sigma_m * sigma_m)));
   const int k = 2 * r + 1;
+  // Points in one cell stamp the same kernel (the max is idempotent): stamp
+  // each cell once. The mask lives in level 1's storage, written in full below.
+  std::vector<unsigned char> own_mask;
+  unsigned char* stamped = nullptr;
+  if (levels_ > 1) {
+    stamped = reinterpret_cast<unsigned char*>(data_.get() + plane_);
+  } else {
+    own_mask.resize(plane_);
+    stamped = own_mask.data();
+  }
+  std::fill_n(stamped, plane_, static_cast<unsigned char>(0));
   for (const auto& p : points) {
     const Eigen::Vector2i c = cellOf(p);
+    if (unsigned(c.x()) < unsigned(width_) && unsigned(c.y()) < unsigned(height_)) {
+      unsigned char& done = stamped[std::size_t(c.y()) * W + std::size_t(c.x())];
+      if (done) continue;
+      done = 1;
+    }
     const int x0 = std::max(c.x() - r, 0), x1 = std::min(c.x() + r, width_ - 1);
     const int y0 = std::max(c.y() - r, 0), y1 = std::min(c.y() + r, height_ - 1);
     for (int y = y0; y <= y1; ++y) {

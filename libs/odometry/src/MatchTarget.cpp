@@ -12,7 +12,7 @@ namespace slamnav::odometry {
 namespace {
 // Normal of a neighbourhood: the eigenvector of the smallest covariance
 // eigenvalue, accepted when the points spread along a line (ratio test).
-Eigen::Vector2d pcaNormal(const Points2& pts, const std::vector<std::size_t>& idx, std::size_t n) {
+Eigen::Vector2d pcaNormal(const Points2& pts, const std::uint32_t* idx, std::size_t n) {
   if (n < 3) return Eigen::Vector2d::Zero();
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
   for (std::size_t k = 0; k < n; ++k) mean += pts[idx[k]];
@@ -39,34 +39,64 @@ struct MatchTarget::Tree {
 };
 
 MatchTarget::MatchTarget(Points2 points, double normal_radius_m, int normal_neighbours)
-    : points_(std::move(points)), normals_(points_.size(), Eigen::Vector2d::Zero()) {
+    : points_(std::move(points)),
+      normal_radius_m_(normal_radius_m),
+      normal_neighbours_(normal_neighbours),
+      normals_(points_.size(), Eigen::Vector2d::Zero()) {
   if (points_.empty()) return;
   tree_ = std::make_unique<Tree>(points_);
-  computeNormals(normal_radius_m, normal_neighbours, false);
+  lazy_ = std::make_unique<std::atomic<std::uint8_t>[]>(points_.size());  // value-initialised: 0
 }
 
 MatchTarget::MatchTarget(Points2 points, std::vector<Eigen::Vector2d> normals, double normal_radius_m,
                          int normal_neighbours)
-    : points_(std::move(points)), normals_(std::move(normals)) {
+    : points_(std::move(points)),
+      normal_radius_m_(normal_radius_m),
+      normal_neighbours_(normal_neighbours),
+      normals_(std::move(normals)) {
   assert(normals_.size() == points_.size());
   if (points_.empty()) return;
   tree_ = std::make_unique<Tree>(points_);
-  computeNormals(normal_radius_m, normal_neighbours, true);
+  for (std::size_t i = 0; i < points_.size(); ++i)
+    if (normals_[i].hasNaN()) normals_[i] = pointNormal(i);
 }
 
-void MatchTarget::computeNormals(double normal_radius_m, int normal_neighbours, bool only_nan) {
-  const std::size_t k = std::min<std::size_t>(std::max(normal_neighbours, 3), points_.size());
-  std::vector<std::size_t> idx(k);
-  std::vector<std::uint32_t> idx32(k);
-  std::vector<double> d2(k);
+Eigen::Vector2d MatchTarget::pointNormal(std::size_t i) const {
   // k nearest within the radius (a point exactly at it included), nearest first.
-  const double bound2 = std::nextafter(normal_radius_m * normal_radius_m, 1e300);
-  for (std::size_t i = 0; i < points_.size(); ++i) {
-    if (only_nan && !normals_[i].hasNaN()) continue;
-    const std::size_t n = tree_->grid.knn(points_[i].x(), points_[i].y(), k, bound2, idx32.data(), d2.data());
-    for (std::size_t j = 0; j < n; ++j) idx[j] = idx32[j];
-    normals_[i] = pcaNormal(points_, idx, n);
+  const std::size_t k = std::min<std::size_t>(std::max(normal_neighbours_, 3), points_.size());
+  constexpr std::size_t kStack = 64;
+  std::uint32_t idx_stack[kStack];
+  double d2_stack[kStack];
+  std::vector<std::uint32_t> idx_heap;
+  std::vector<double> d2_heap;
+  std::uint32_t* idx = idx_stack;
+  double* d2 = d2_stack;
+  if (k > kStack) {
+    idx_heap.resize(k), d2_heap.resize(k);
+    idx = idx_heap.data(), d2 = d2_heap.data();
   }
+  const double bound2 = std::nextafter(normal_radius_m_ * normal_radius_m_, 1e300);
+  const std::size_t n = tree_->grid.knn(points_[i].x(), points_[i].y(), k, bound2, idx, d2);
+  return pcaNormal(points_, idx, n);
+}
+
+Eigen::Vector2d MatchTarget::computeLazyNormal(std::size_t i) const {
+  const Eigen::Vector2d n = pointNormal(i);
+  // The first thread to claim the slot stores it; any other returns its own
+  // (identical) copy without writing.
+  std::uint8_t expected = 0;
+  if (lazy_[i].compare_exchange_strong(expected, 1, std::memory_order_acq_rel)) {
+    normals_[i] = n;
+    lazy_[i].store(kReady, std::memory_order_release);
+  }
+  return n;
+}
+
+std::size_t MatchTarget::normalsComputed() const {
+  if (!lazy_) return points_.size();
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < points_.size(); ++i) n += lazy_[i].load(std::memory_order_acquire) == kReady;
+  return n;
 }
 
 MatchTarget::~MatchTarget() = default;

@@ -130,3 +130,40 @@ TEST(LikelihoodGrid, PyramidLevelsAreBlockMaximaOfTheField) {
   EXPECT_EQ(one.at(0, o.x() - 6, o.y()), 0.f);
   EXPECT_EQ(one.at(0, o.x(), o.y() + 6), 0.f);
 }
+
+// Level 0 against brute force on a dense point set (5 cm samples, several per
+// 10 cm cell, which the grid stamps once per cell), every level of it: each
+// cell is the largest kernel value over all points of the max-pyramid.
+TEST(LikelihoodGrid, DensePointsStampedOncePerCellEqualBruteForce) {
+  const Points2 pts = sampleWalls(room(), 0.03);
+  const double res = 0.1, sigma = 0.1;
+  const LikelihoodGrid g(pts, res, sigma, 0.5, 4);
+  const int r = int(std::ceil(3 * sigma / res));
+  std::vector<float> ref(std::size_t(g.width()) * std::size_t(g.height()), 0.f);
+  for (const auto& p : pts) {
+    const Eigen::Vector2i c = g.cellOf(p);
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dx = -r; dx <= r; ++dx) {
+        const int x = c.x() + dx, y = c.y() + dy;
+        if (x < 0 || y < 0 || x >= g.width() || y >= g.height()) continue;
+        float& v = ref[std::size_t(y) * std::size_t(g.width()) + std::size_t(x)];
+        v = std::max(v, float(std::exp(-0.5 * (dx * dx + dy * dy) * res * res / (sigma * sigma))));
+      }
+  }
+  std::size_t nonzero = 0;
+  for (int y = 0; y < g.height(); ++y)
+    for (int x = 0; x < g.width(); ++x) {
+      ASSERT_EQ(g.at(0, x, y), ref[std::size_t(y) * std::size_t(g.width()) + std::size_t(x)]) << x << "," << y;
+      nonzero += g.at(0, x, y) > 0.f;
+    }
+  EXPECT_GT(nonzero, 500u);
+  // The higher levels (their storage held the stamping mask) are block maxima.
+  for (int h = 1; h < g.levels(); ++h)
+    for (int y = 0; y < g.height(); y += 2)
+      for (int x = 0; x < g.width(); x += 2) {
+        float m = 0.f;
+        for (int dy = 0; dy < (1 << h); ++dy)
+          for (int dx = 0; dx < (1 << h); ++dx) m = std::max(m, g.at(0, x + dx, y + dy));
+        ASSERT_EQ(g.at(h, x, y), m) << "level " << h << " cell " << x << "," << y;
+      }
+}

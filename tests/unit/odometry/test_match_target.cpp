@@ -8,6 +8,7 @@
 #include <nanoflann.hpp>
 #include <optional>
 #include <random>
+#include <thread>
 
 #include "CarmenLog.h"
 #include "slamnav/odometry/MatchTarget.h"
@@ -206,4 +207,35 @@ TEST(MatchTarget, FarQueriesAndSparseOutliersStayExact) {
       if (nb) EXPECT_EQ(nb->index, *b) << q.transpose() << " r " << r;
     }
   EXPECT_FALSE(target.nearest(Eigen::Vector2d(std::nan(""), 0.0), 1.0).has_value());
+}
+
+// Normals on demand (the points-only constructor) are the ones computed up
+// front (the constructor with normals, all NaN), bit for bit, on the real map;
+// only the touched points are computed; two threads asking for the same
+// normals at once get the same values.
+TEST(MatchTarget, LazyNormalsEqualUpFrontNormals) {
+  const Points2 pts = intelMap();
+  const MatchTarget eager(pts, std::vector<Eigen::Vector2d>(pts.size(), Eigen::Vector2d::Constant(std::nan(""))), 0.5);
+  EXPECT_EQ(eager.normalsComputed(), pts.size());
+  const MatchTarget lazy(pts, 0.5);
+  EXPECT_EQ(lazy.normalsComputed(), 0u);
+  std::size_t asked = 0;
+  for (std::size_t i = 0; i < pts.size(); i += 7, ++asked) {
+    ASSERT_EQ(lazy.normal(i).x(), eager.normal(i).x()) << i;
+    ASSERT_EQ(lazy.normal(i).y(), eager.normal(i).y()) << i;
+    ASSERT_EQ(lazy.hasNormal(i), eager.hasNormal(i)) << i;
+  }
+  EXPECT_EQ(lazy.normalsComputed(), asked);
+
+  const MatchTarget shared(pts, 0.5);
+  std::vector<Eigen::Vector2d> a(pts.size()), b(pts.size());
+  std::thread ta([&] { for (std::size_t i = 0; i < pts.size(); ++i) a[i] = shared.normal(i); });
+  std::thread tb([&] { for (std::size_t i = pts.size(); i-- > 0;) b[i] = shared.normal(i); });
+  ta.join(), tb.join();
+  EXPECT_EQ(shared.normalsComputed(), pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    ASSERT_EQ(a[i], eager.normal(i)) << i;
+    ASSERT_EQ(b[i], eager.normal(i)) << i;
+    ASSERT_EQ(shared.normal(i), eager.normal(i)) << i;
+  }
 }
