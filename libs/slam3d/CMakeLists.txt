@@ -6,7 +6,7 @@
 slamnav_add_library(slam3d
   SOURCES src/Lio3DConfig.cpp src/KeyframeSelector3D.cpp src/ImuBuffer.cpp src/WheelOdometryBuffer.cpp src/EuclideanFactors.cpp
           src/EdgeInformation.cpp src/KeyframeGraph3D.cpp src/GnssAlignment.cpp src/Lio3D.cpp src/Lio3DSession.cpp src/Lio3DOutputs.cpp
-          src/MapFactory.cpp src/KeyframeCloudStore.cpp
+          src/MapFactory.cpp src/KeyframeCloudStore.cpp src/ImuVelocityFilter.cpp
   PUBLIC_DEPS slamnav::common slamnav::config slamnav::io slamnav::backend slamnav::imu slamnav::odometry3d
               slamnav::slam Eigen3::Eigen
   PRIVATE_DEPS slamnav::eval slamnav::mapping mrpt::obs mrpt::maps mrpt::opengl mrpt::poses)

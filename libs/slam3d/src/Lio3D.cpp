@@ -53,6 +53,7 @@ Lio3D::Lio3D(const Lio3DConfig& cfg)
       selector_(cfg.keyframes),
       graph_(std::make_unique<KeyframeGraph3D>(graphParams(cfg))),
       imu_(cfg.imu.max_sample_gap_s, cfg.lio.imu_tolerance_s),
+      velocity_(ImuVelocityFilterParams{cfg.lio.velocity_position_sigma_m, cfg.lio.unmodelled_accel_density, 0.05}),
       wheel_(cfg.wheel.max_gap_s),
       kf_clouds_(std::size_t(cfg.lio.keyframe_clouds_in_memory)) {}
 
@@ -102,7 +103,10 @@ void Lio3D::initialize(double stamp_s) {
   stats_.static_init = imu::toString(r.status);
   if (r.status == imu::StaticInitStatus::Ok || r.status == imu::StaticInitStatus::BiasNotConverged) {
     T_map_odom0_.linear() = r.R_w_b;  // roll/pitch from gravity, yaw 0
+    R_odom_map_ = r.R_w_b.transpose();
     if (r.status == imu::StaticInitStatus::Ok) bias_.gyro_radps = r.gyro_bias_radps;
+    // The vehicle stood: the IMU velocity filter starts at rest at the IMU's position now.
+    if (cfg_.lio.imu_translation) velocity_.reset(prev_T_odom_base_ * imu_lever_, Eigen::Vector3d::Zero(), 0.05);
   }
   if (r.status != imu::StaticInitStatus::Ok)
     warn("IMU static initialisation: " + stats_.static_init + " (gyro bias left at 0" +
@@ -208,16 +212,32 @@ SweepResult Lio3D::processSweep(const Cloud3& sweep) {
     pred.linear() = prev_T_odom_base_.linear() * dR;
     const double s2 = cfg_.imu_noise.gyro_noise_density * cfg_.imu_noise.gyro_noise_density * dt +
                       std::pow(1e-3 * dt, 2) + 1e-8;
-    if (cfg_.lio.prior_rotation_scale > 0)
+    // Before the static initialisation the gyro bias is unknown: no prior pinning it into the pose.
+    if (cfg_.lio.prior_rotation_scale > 0 && initialized_)
       prior.bottomRightCorner<3, 3>() = Eigen::Matrix3d::Identity() * (cfg_.lio.prior_rotation_scale / s2);
     ++stats_.imu_predicted;
+    // Translation: IMU dead reckoning from the filtered velocity (gravity from the static start).
+    if (velocity_.active()) {
+      const imu::PreintegratedImu pre = imu_.preintegrate(*prev_stamp_s_, stamp, cfg_.imu_noise, bias_);
+      const Eigen::Vector3d g_odom = R_odom_map_ * Eigen::Vector3d(0.0, 0.0, -cfg_.imu.gravity_mps2);
+      const Eigen::Vector3d p_imu =
+          velocity_.predict(prev_T_odom_base_.linear(), pre, g_odom, cfg_.imu_noise.accel_noise_density);
+      pred.translation() = p_imu - pred.linear() * imu_lever_;
+      ++stats_.imu_translation_predicted;
+    }
+  } else if (velocity_.active()) {
+    velocity_.deactivate();  // an IMU gap: constant velocity from here on
+    warn("IMU gap at " + std::to_string(stamp) + " s: the IMU velocity filter stops (constant-velocity prediction)");
   }
+  bool wheel_predicted = false;
   if (prev_stamp_s_ && cfg_.lio.use_wheel_odometry && cfg_.wheel.prediction) {
     if (const auto inc = wheel_.increment(*prev_stamp_s_, stamp)) {
       pred.translation() = prev_T_odom_base_ * Eigen::Vector3d(inc->x, inc->y, 0.0);
       ++stats_.wheel_predicted;
+      wheel_predicted = true;
     }
   }
+  const Eigen::Matrix3d R_guess = (pred * M_ref).linear();
   const odometry3d::Registration3DResult r = odo_.update(cloud, pred * M_ref, prior);
   laps.lap(stage.registration);
   const bool first = !prev_stamp_s_;
@@ -262,6 +282,24 @@ SweepResult Lio3D::processSweep(const Cloud3& sweep) {
     v_odom_ = (T.translation() - T0.translation()) / dt;
     const Eigen::AngleAxisd aa(d.linear());
     w_base_ = aa.angle() / dt * aa.axis();
+  }
+  // The IMU velocity filter: corrected by the registered position along what the registration
+  // measured (along its degenerate directions the pose is the IMU's own prediction, no information;
+  // with a wheel prediction there, the wheels measured it). Its velocity then serves the deskew,
+  // the keyframe selector and the graph's velocity guess.
+  if (velocity_.active()) {
+    if (registered && !first) {
+      Eigen::Matrix3Xd unobserved(3, 0);
+      if (!wheel_predicted && r.degenerate_dims > 0) {
+        unobserved.resize(3, r.degenerate_dims);
+        for (int i = 0; i < r.degenerate_dims; ++i) unobserved.col(i) = R_guess * r.degenerate_basis.col(i).head<3>();
+      }
+      // The registration's translation covariance (its Hessian / residual variance), odom axes.
+      const Matrix6d info = r.information + Matrix6d::Identity() * 1e-9;
+      const Eigen::Matrix3d cov_t = info.ldlt().solve(Matrix6d::Identity()).topLeftCorner<3, 3>();
+      velocity_.correct(T * imu_lever_, unobserved, R_guess * cov_t * R_guess.transpose());
+    }
+    v_odom_ = velocity_.velocity() - T.linear() * w_base_.cross(imu_lever_);
   }
   prev_stamp_s_ = stamp;
   prev_T_odom_base_ = T;
@@ -350,7 +388,13 @@ void Lio3D::addKeyframe(const Cloud3& cloud, const Eigen::Isometry3d& T_odom_bas
   if (cfg_.lio.use_gnss) gnss_pending_.push_back(k);
   processGnss();
   graph_->update();
-  if (cfg_.lio.use_imu && cfg_.lio.imu_factors) bias_ = graph_->bias(k);
+  if (cfg_.lio.use_imu && cfg_.lio.imu_factors) {
+    // The bias and the gravity direction the graph estimated together (its tilt of the map frame):
+    // the front end's IMU prediction uses both, or a bias absorbed into the static start's tilt
+    // would be subtracted twice.
+    bias_ = graph_->bias(k);
+    R_odom_map_ = (graph_->pose(k).linear() * T_odom_base.linear().transpose()).transpose();
+  }
   stats_.stage_cpu_s.keyframe += common::threadCpuSeconds() - cpu0;
   if (cfg_.lio.loop_closure && k > 0 && k >= last_loop_kf_ + std::size_t(cfg_.loop.every_keyframes)) searchLoop(k);
 }

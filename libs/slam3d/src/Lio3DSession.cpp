@@ -155,6 +155,7 @@ common::Json Lio3DSession::report(const slam::RunInfo& info) const {
   j["imu_static_init"] = s.static_init;
   j["imu_deskewed_sweeps"] = s.imu_deskewed;
   j["imu_predicted_sweeps"] = s.imu_predicted;
+  j["imu_translation_predicted_sweeps"] = s.imu_translation_predicted;
   j["imu_fallback_sweeps"] = s.imu_fallback;
   const double imu_hz = last_imu_s_ > first_imu_s_ ? (imu_samples_ - 1) / (last_imu_s_ - first_imu_s_) : 0.0;
   const double lidar_hz = last_sweep_s_ > first_sweep_s_ ? (s.sweeps - 1) / (last_sweep_s_ - first_sweep_s_) : 0.0;

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "slamnav/eval/AbsoluteTrajectoryError.h"
 #include "slamnav/eval/TumFile.h"
@@ -35,6 +36,30 @@ std::string read(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+/// SE(3)-aligned ATE of a run (asserts it could be computed).
+eval::AteResult se3Ate(const eval::Trajectory& est, const eval::Trajectory& gt) {
+  eval::AteParams p;
+  p.alignment = eval::Alignment::Se3;
+  const eval::AteResult ate = eval::computeAte(est, gt, p);
+  EXPECT_TRUE(ate.ok());
+  return ate;
+}
+/// ini/lio-3d.ini with some keys replaced: {"[section]", "key", "value"}, written to `path`.
+struct IniEdit {
+  std::string section, key, value;
+};
+void writeShippedIniWith(const std::string& path, const std::vector<IniEdit>& edits) {
+  std::istringstream in(read(std::string(SLAMNAV_SOURCE_DIR) + "/ini/lio-3d.ini"));
+  std::ostringstream ini;
+  std::string line, section;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line[0] == '[') section = line;
+    for (const IniEdit& e : edits)
+      if (section == e.section && line.rfind(e.key + " =", 0) == 0) line = e.key + " = " + e.value;
+    ini << line << "\n";
+  }
+  std::ofstream(path) << ini.str();
 }
 
 class Lio3DSim : public ::testing::Test {
@@ -60,10 +85,7 @@ TEST_F(Lio3DSim, MapsAShortRunWithinTheGroundTruthBound) {
   const eval::Trajectory est = eval::readTum(out + "/trajectory.tum");
   const eval::Trajectory gt = eval::readTum(log_ + ".gt.tum");
   EXPECT_EQ(est.size(), gt.size());  // a pose for every sweep
-  eval::AteParams p;
-  p.alignment = eval::Alignment::Se3;
-  const eval::AteResult ate = eval::computeAte(est, gt, p);
-  ASSERT_TRUE(ate.ok());
+  const eval::AteResult ate = se3Ate(est, gt);
   std::printf("SE(3) ATE %.4f m, %.3f deg\n", ate.translation_m.rmse, ate.rotation_deg.rmse);
   // Measured 0.046 m, 0.49 deg over ~30 m with a turn with the shipped voxel-plane normals
   // ([local_map3d] normal_neighbours = 0); k-NN normals gave 0.031 m, 0.23 deg here but fit ring
@@ -71,6 +93,7 @@ TEST_F(Lio3DSim, MapsAShortRunWithinTheGroundTruthBound) {
   EXPECT_LT(ate.translation_m.rmse, 0.06);
   EXPECT_LT(ate.rotation_deg.rmse, 0.6);
   // Without alignment too: the map frame is gravity-aligned and the GNSS factors tie it to ENU.
+  eval::AteParams p;
   p.alignment = eval::Alignment::None;
   EXPECT_LT(eval::computeAte(est, gt, p).translation_m.rmse, 0.3);
   const std::string report = read(out + "/report.json");
@@ -119,16 +142,53 @@ TEST(Lio3DCorridor, StaysWithinABoundAlongTheAxis) {
   // Measured 23.40 of 24.00 m: the first metres of the ramp are lost while the front end does not
   // flag the corridor yet (no wheel factor on those edges); the wheels' scale error is 1 %.
   EXPECT_LT(std::abs(est_x - gt_x), 1.0);
-  eval::AteParams p;
-  p.alignment = eval::Alignment::Se3;
-  const eval::AteResult ate = eval::computeAte(est, gt, p);
-  ASSERT_TRUE(ate.ok());
+  const eval::AteResult ate = se3Ate(est, gt);
   std::printf("corridor SE(3) ATE %.4f m\n", ate.translation_m.rmse);
   EXPECT_LT(ate.translation_m.rmse, 0.4);  // measured 0.25 m
   const std::string report = read(out + "/report.json");
   EXPECT_EQ(report.find("\"degenerate_sweeps\": 0,"), std::string::npos) << "the corridor is degenerate";
   EXPECT_EQ(report.find("\"wheel_factors\": 0,"), std::string::npos) << report;
   EXPECT_TRUE(fs::exists(out + "/degeneracy.csv"));
+}
+
+// The same corridor with the IMU alone (no wheels): along the axis the lidar measures nothing, so
+// the estimate there is the IMU's dead reckoning from the velocity the filter had when the
+// registration still saw motion (the static start: at rest). Before the IMU velocity filter the
+// translation along the axis was the front end's constant velocity of its own kept poses:
+// [lio3d] imu_translation = false here gives a travel error of metres (see the printout).
+TEST(Lio3DCorridor, ImuAloneCarriesTheAxis) {
+  const std::string dir = tmp() + "/lio3d_corridor_imu";
+  fs::create_directories(dir);
+  const std::string log = dir + "/corridor.rawlog";
+  ASSERT_EQ(run("simulate --scenario " + std::string(SLAMNAV_SOURCE_DIR) +
+                "/tests/integration/slam3d/short-corridor.ini --out " + log),
+            0);
+  const eval::Trajectory gt = eval::readTum(log + ".gt.tum");
+  const double gt_x = gt[gt.size() - 1].t_world_body.x() - gt[0].t_world_body.x();
+  auto travelError = [&](const std::string& name, bool imu_translation) {
+    writeShippedIniWith(dir + "/" + name + ".ini", {{"[lio3d]", "use_wheel_odometry", "false"},
+                                                    {"[lio3d]", "imu_translation", imu_translation ? "true" : "false"}});
+    const std::string out = dir + "/" + name;
+    EXPECT_EQ(run("map --config " + out + ".ini --input " + log + " --out " + out), 0);
+    const eval::Trajectory est = eval::readTum(out + "/trajectory.tum");
+    EXPECT_EQ(est.size(), gt.size());
+    if (est.size() < 2) return 1e9;
+    const double est_x = est[est.size() - 1].t_world_body.x() - est[0].t_world_body.x();
+    const eval::AteResult ate = se3Ate(est, gt);
+    std::printf("corridor IMU only, imu_translation %d: travelled %.3f m, estimated %.3f m, SE(3) ATE %.3f m\n",
+                int(imu_translation), gt_x, est_x, ate.translation_m.rmse);
+    const std::string report = read(out + "/report.json");
+    EXPECT_EQ(report.find("\"degenerate_sweeps\": 0,"), std::string::npos) << "the corridor is degenerate";
+    EXPECT_NE(report.find("\"wheel_readings\": 0,"), std::string::npos) << "no wheels in this run";
+    return std::abs(est_x - gt_x);
+  };
+  const double with_filter = travelError("imu", true);
+  // Measured 1.00 m short of 24 (ATE 0.3 m): an acceleration error of ~0.008 m/s^2 from the ramp on,
+  // what the scenario's accelerometer bias random walk (0.003 m/s^2/sqrt(s)) allows: ~0.6 m (1 sigma)
+  // over the 15 s of motion, nothing along the axis to estimate it from. Constant velocity: 20.6 m.
+  EXPECT_LT(with_filter, 1.5);
+  const double constant_velocity = travelError("cv", false);
+  EXPECT_GT(constant_velocity, 2.0 * with_filter) << "the constant-velocity path is expected to do worse here";
 }
 
 // A short loop back past the start with the loop search as shipped (every 2nd keyframe, the last
@@ -143,16 +203,8 @@ TEST(Lio3DLoop, ClosesTheLoopWithSpilledKeyframeClouds) {
   ASSERT_EQ(run("simulate --scenario " + std::string(SLAMNAV_SOURCE_DIR) + "/tests/integration/slam3d/short-loop.ini --out " +
                 log),
             0);
-  std::istringstream in(read(std::string(SLAMNAV_SOURCE_DIR) + "/ini/lio-3d.ini"));
-  std::ostringstream ini;
-  std::string line, section;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line[0] == '[') section = line;
-    if (section == "[loop3d]" && line.rfind("min_separation_s =", 0) == 0) line = "min_separation_s = 10";
-    if (section == "[lio3d]" && line.rfind("keyframe_clouds_in_memory =", 0) == 0) line = "keyframe_clouds_in_memory = 5";
-    ini << line << "\n";
-  }
-  std::ofstream(dir + "/loop.ini") << ini.str();
+  writeShippedIniWith(dir + "/loop.ini",
+                      {{"[loop3d]", "min_separation_s", "10"}, {"[lio3d]", "keyframe_clouds_in_memory", "5"}});
   const std::string out = dir + "/map";
   ASSERT_EQ(run("map --config " + dir + "/loop.ini --input " + log + " --out " + out), 0);
   const std::string report = read(out + "/report.json");
@@ -172,10 +224,7 @@ TEST(Lio3DLoop, ClosesTheLoopWithSpilledKeyframeClouds) {
   const eval::Trajectory est = eval::readTum(out + "/trajectory.tum");
   const eval::Trajectory gt = eval::readTum(log + ".gt.tum");
   ASSERT_EQ(est.size(), gt.size());
-  eval::AteParams p;
-  p.alignment = eval::Alignment::Se3;
-  const eval::AteResult ate = eval::computeAte(est, gt, p);
-  ASSERT_TRUE(ate.ok());
+  const eval::AteResult ate = se3Ate(est, gt);
   std::printf("loop: SE(3) ATE %.4f m\n", ate.translation_m.rmse);
   EXPECT_LT(ate.translation_m.rmse, 0.1);  // measured 0.041 m
   EXPECT_TRUE(fs::exists(out + "/map.pcd"));

@@ -23,6 +23,7 @@
 #include "slamnav/odometry3d/Deskew.h"
 #include "slamnav/odometry3d/LidarOdometry3D.h"
 #include "slamnav/slam3d/ImuBuffer.h"
+#include "slamnav/slam3d/ImuVelocityFilter.h"
 #include "slamnav/slam3d/KeyframeCloudStore.h"
 #include "slamnav/slam3d/KeyframeGraph3D.h"
 #include "slamnav/slam3d/KeyframeSelector3D.h"
@@ -42,6 +43,7 @@ struct Lio3DStageTimes {
 struct Lio3DStats {
   std::size_t sweeps = 0, keyframes = 0, registration_failures = 0, degenerate = 0;
   std::size_t imu_deskewed = 0, imu_predicted = 0, imu_fallback = 0;  ///< sweeps with/without IMU coverage
+  std::size_t imu_translation_predicted = 0;  ///< sweeps whose predicted translation came from the IMU velocity filter
   std::size_t wheel_readings = 0, wheel_predicted = 0, wheel_factors = 0, degenerate_edges = 0;
   std::size_t keyframe_cloud_points = 0;  ///< kept for loops and maps (xyz floats)
   std::size_t gnss_fixes = 0, gnss_factors = 0, gnss_gated = 0;
@@ -150,6 +152,8 @@ class Lio3D {
   Eigen::Isometry3d prev_T_odom_base_ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d v_odom_ = Eigen::Vector3d::Zero();  ///< velocity of the base in odom
   Eigen::Vector3d w_base_ = Eigen::Vector3d::Zero();  ///< angular rate in base
+  ImuVelocityFilter velocity_;  ///< IMU point position / velocity in odom (after a static start)
+  Eigen::Matrix3d R_odom_map_ = Eigen::Matrix3d::Identity();  ///< gravity direction for it: static start, then the graph's
   std::deque<std::pair<double, Eigen::Isometry3d>> history_;  ///< recent (stamp, T_odom_base) for the velocity
   Matrix6d last_information_ = Matrix6d::Identity() * 1e4;  ///< of the last registered sweep
   // The most degenerate registration since the last keyframe (its edge gets those directions free).

@@ -24,6 +24,12 @@ struct Lio3DParams {
   double sweep_period_s = 0.1;  ///< sweep duration when points carry no time (azimuth model)
   double imu_tolerance_s = 0.05;  ///< seed 000 §2.1: the IMU must cover the sweep stamp within this
   double prior_rotation_scale = 1.0;  ///< scale of the IMU rotation prior's information (0: no prior)
+  /// Translation of each sweep's prediction from the IMU (ImuVelocityFilter.h: preintegrated
+  /// specific force + gravity, velocity corrected along the registration's measured directions);
+  /// false: the front end's constant velocity (the IMU then gives only the rotation).
+  bool imu_translation = true;
+  double velocity_position_sigma_m = 0.02;  ///< registered position std in that filter (measured directions)
+  double unmodelled_accel_density = 0.05;   ///< its process noise: unmodelled acceleration, m/s^2/sqrt(Hz)
   // Odometry edge information = ((scale H)^-1 + diag(sigma_t^2, sigma_r^2))^-1 (EdgeInformation.h):
   // the registration Hessian H keeps its shape (degenerate directions), the sigmas are the drift
   // per keyframe edge (simulator ground truth: 5-17 mm, 0.15-1 mrad).
@@ -61,6 +67,14 @@ struct Lio3DParams {
             config::positive());
     v.field("prior_rotation_scale", prior_rotation_scale, "weight of the IMU rotation prior (0 = none)",
             config::nonNegative());
+    v.field("imu_translation", imu_translation,
+            "translation of the sweep prediction from IMU preintegration with a velocity filter corrected along the "
+            "registration's measured directions (false: constant velocity)");
+    v.field("velocity_position_sigma_m", velocity_position_sigma_m,
+            "std of a registered position in the IMU velocity filter (m)", config::positive());
+    v.field("unmodelled_accel_density", unmodelled_accel_density,
+            "IMU velocity filter process noise: unmodelled acceleration (bias, tilt, lever), m/s^2/sqrt(Hz)",
+            config::positive());
     v.field("odometry_information_scale", odometry_information_scale,
             "scale of the registration Hessian on odometry edges", config::positive());
     v.field("odometry_sigma_translation_m", odometry_sigma_translation_m,
