@@ -44,6 +44,10 @@ int runMap(const Args& raw) {
   // dropped all the time) come from the heap instead of fresh mmap pages: half
   // the page faults, ~6 % less CPU on a short log, ~14 MiB more peak RSS.
   mallopt(M_MMAP_THRESHOLD, 8 << 20);
+  // ... and freed heap memory is kept instead of returned at every free of a
+  // large block (glibc trims above 128 KiB): the next grid reuses mapped pages
+  // (carmen/aces: page faults 51k -> 27k, ~7 % less CPU; peak RSS +~18 MiB).
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   const Args args = raw.parse({"config", "input", "out"}, {});
   const std::string input = args.required("input"), out = args.required("out");
   const auto cfg_path = args.option("config");

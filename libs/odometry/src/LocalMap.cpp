@@ -1,9 +1,8 @@
 #include "slamnav/odometry/LocalMap.h"
 
+#include <algorithm>
 #include <cmath>
-
 #include <cstdint>
-#include <unordered_set>
 
 namespace slamnav::odometry {
 
@@ -23,8 +22,26 @@ std::shared_ptr<const MatchTarget> LocalMap::merge(const Eigen::Vector2d& centre
   // One point per voxel, the oldest first: older points anchor the map.
   std::size_t total = 0;
   for (const auto& sc : scans_) total += sc.points_odom.size();
-  std::unordered_set<std::uint64_t> seen;
-  seen.reserve(total);
+  // Power-of-two table at most half full: linear probing stays short.
+  std::size_t slots = 16;
+  while (slots < 2 * total) slots <<= 1;
+  if (seen_key_.size() < slots || ++generation_ == 0) {
+    seen_key_.assign(std::max(slots, seen_key_.size()), 0);
+    seen_gen_.assign(seen_key_.size(), 0);
+    generation_ = 1;
+  }
+  const std::size_t mask = seen_key_.size() - 1;
+  // True when `key` was not in the table yet (and inserts it).
+  auto insert = [&](std::uint64_t key) {
+    std::size_t h = std::size_t((key * 0x9E3779B97F4A7C15ull) >> 20) & mask;
+    for (;; h = (h + 1) & mask) {
+      if (seen_gen_[h] != generation_) {
+        seen_gen_[h] = generation_, seen_key_[h] = key;
+        return true;
+      }
+      if (seen_key_[h] == key) return false;
+    }
+  };
   Points2 pts;
   std::vector<Eigen::Vector2d> normals;
   std::vector<Eigen::Vector2d*> origin;  // where each merged point's normal is stored
@@ -39,7 +56,7 @@ std::shared_ptr<const MatchTarget> LocalMap::merge(const Eigen::Vector2d& centre
       if ((p - centre).squaredNorm() > limits_.radius_m * limits_.radius_m) continue;
       const auto ix = static_cast<std::int32_t>(std::floor(p.x() * inv));
       const auto iy = static_cast<std::int32_t>(std::floor(p.y() * inv));
-      if (!seen.insert((std::uint64_t(std::uint32_t(ix)) << 32) | std::uint32_t(iy)).second) continue;
+      if (!insert((std::uint64_t(std::uint32_t(ix)) << 32) | std::uint32_t(iy))) continue;
       pts.push_back(p);
       normals.push_back(sc.normals_odom[i]);
       origin.push_back(&sc.normals_odom[i]);

@@ -4,6 +4,7 @@
 // A point's normal is computed once, in the first merged map it joins, then kept.
 #pragma once
 
+#include <cstdint>
 #include <deque>
 #include <memory>
 
@@ -39,6 +40,11 @@ class LocalMap {
 
   LocalMapLimits limits_;
   std::deque<Scan> scans_;
+  /// Voxel keys seen by the current merge: open addressing, kept between
+  /// merges; a slot is taken when its generation is the current merge's.
+  std::vector<std::uint64_t> seen_key_;
+  std::vector<std::uint32_t> seen_gen_;
+  std::uint32_t generation_ = 0;
   std::shared_ptr<const MatchTarget> target_;
 };
 
