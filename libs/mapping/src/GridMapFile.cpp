@@ -1,10 +1,10 @@
 #include "slamnav/mapping/GridMapFile.h"
 
 #include <mrpt/io/CFileGZInputStream.h>
-#include <mrpt/io/CFileGZOutputStream.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/serialization/CArchive.h>
 
+#include "GzFile.h"
 #include "slamnav/common/AtomicFile.h"
 #include "slamnav/common/Error.h"
 
@@ -13,15 +13,7 @@ namespace slamnav::mapping {
 using common::InputError;
 
 void writeGridMapFile(const std::string& path, const mrpt::maps::COccupancyGridMap2D& grid) {
-  const std::string tmp = common::temporaryPathFor(path);
-  {
-    mrpt::io::CFileGZOutputStream out;
-    std::string why;
-    if (!out.open(tmp, 1, why)) throw common::Error(path + ": cannot open for writing (" + why + ")");
-    mrpt::serialization::archiveFrom(out) << grid;
-    out.close();
-  }
-  common::commitFile(tmp, path);
+  detail::writeSerializedGz(path, grid);
 }
 
 std::shared_ptr<mrpt::maps::COccupancyGridMap2D> readGridMapFile(const std::string& path) {

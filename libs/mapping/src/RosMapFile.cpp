@@ -33,7 +33,11 @@ std::string writeRosMap(const std::string& yaml_path, const mrpt::maps::COccupan
       }
   }
   std::vector<uchar> png;
-  if (!cv::imencode(".png", img, png)) throw common::Error(png_path + ": cannot encode PNG");
+  // Three grey levels in long runs: zlib's RLE strategy at level 1 (OpenCV's
+  // default level 1 with the default strategy costs more and is larger here).
+  const std::vector<int> png_params = {cv::IMWRITE_PNG_COMPRESSION, 1, cv::IMWRITE_PNG_STRATEGY,
+                                       cv::IMWRITE_PNG_STRATEGY_RLE};
+  if (!cv::imencode(".png", img, png, png_params)) throw common::Error(png_path + ": cannot encode PNG");
   common::writeFileAtomically(png_path, std::string(png.begin(), png.end()));
 
   detail::RosMapYaml y;

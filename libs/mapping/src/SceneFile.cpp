@@ -6,7 +6,7 @@
 #include <mrpt/opengl/CSetOfLines.h>
 #include <mrpt/opengl/CSetOfObjects.h>
 
-#include "slamnav/common/AtomicFile.h"
+#include "GzFile.h"
 #include "slamnav/common/Error.h"
 
 namespace slamnav::mapping {
@@ -36,9 +36,7 @@ void writeScene(const std::string& path, const mrpt::maps::COccupancyGridMap2D* 
     line->setName("trajectory");
     scene.insert(line);
   }
-  const std::string tmp = common::temporaryPathFor(path);
-  if (!scene.saveToFile(tmp)) throw common::Error(path + ": cannot write 3D scene");
-  common::commitFile(tmp, path);
+  detail::writeSerializedGz(path, scene);  // what COpenGLScene::saveToFile writes, RLE-compressed
 }
 
 }  // namespace slamnav::mapping

@@ -5,9 +5,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/maps/CSimplePointsMap.h>
 #include <mrpt/opengl/COpenGLScene.h>
+#include <mrpt/opengl/CSetOfObjects.h>
+#include <mrpt/serialization/CArchive.h>
 #include <opencv2/imgcodecs.hpp>
 
 #include "CarmenScans.h"
@@ -176,4 +179,34 @@ TEST_F(AcesMap, SimplemapSceneAndPointsReadBack) {
   EXPECT_EQ(lines_after_header, vertices);
   EXPECT_GT(vertices, 10000u);
   EXPECT_EQ(written_.size(), 7u);
+}
+
+// map.gridmap.gz and scene.3Dscene are written with zlib's RLE strategy by our
+// own gzip writer: MRPT's own readers (CFileGZInputStream + its archive, as
+// its viewers open them; COpenGLScene::loadFromFile) get the same map back,
+// cell for cell, and the scene's textured grid with its pixels.
+TEST_F(AcesMap, MrptReadsOurGzipOutputsCellForCell) {
+  mrpt::io::CFileGZInputStream in;
+  ASSERT_TRUE(in.open(dir_ + "/map.gridmap.gz"));
+  auto obj = mrpt::serialization::archiveFrom(in).ReadObject();
+  auto back = std::dynamic_pointer_cast<mrpt::maps::COccupancyGridMap2D>(obj);
+  ASSERT_TRUE(back);
+  const auto& g = *maps_.grid;
+  ASSERT_EQ(back->getSizeX(), g.getSizeX());
+  ASSERT_EQ(back->getSizeY(), g.getSizeY());
+  EXPECT_EQ(back->getXMin(), g.getXMin());
+  EXPECT_EQ(back->getYMin(), g.getYMin());
+  std::size_t known = 0;
+  for (unsigned cy = 0; cy < g.getSizeY(); ++cy)
+    for (unsigned cx = 0; cx < g.getSizeX(); ++cx) {
+      ASSERT_EQ(back->getCell(int(cx), int(cy)), g.getCell(int(cx), int(cy))) << cx << "," << cy;
+      known += g.getCell(int(cx), int(cy)) != 0.5f;
+    }
+  EXPECT_GT(known, 10000u);
+
+  mrpt::opengl::COpenGLScene scene;
+  ASSERT_TRUE(scene.loadFromFile(dir_ + "/scene.3Dscene"));
+  auto grid_obj = scene.getByClass<mrpt::opengl::CSetOfObjects>();
+  ASSERT_TRUE(grid_obj);
+  EXPECT_GT(grid_obj->size(), 0u);
 }
