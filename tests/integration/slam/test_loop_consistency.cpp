@@ -1,13 +1,15 @@
-// Global loop consistency on a real log: a wrong loop injected into CARMEN
-// Intel's graph between keyframes that real, verified loops already connect is
-// removed by the graph check ([graph] loop_max_chi2 + the pairwise cycle test of
-// its neighbours), and the map stays within its ground-truth bound; with the
-// check off, the same loop stays in and the map is measurably worse.
+// Global loop consistency on a real log: wrong loops injected into CARMEN
+// Intel's graph between keyframes that real, verified loops already connect are
+// removed by the graph check ([graph] loop_max_chi2 + the pairwise cycle test
+// against their neighbours) and the map keeps the accuracy it has without them;
+// with the check off they stay in and the Huber kernel alone leaves a worse map
+// (on this dense graph only a little worse: 0.079 vs 0.0756 m).
 #include <gtest/gtest.h>
 
 #include <mrpt/obs/CObservation2DRangeScan.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "slamnav/config/Loader.h"
 #include "slamnav/eval/AbsoluteTrajectoryError.h"
@@ -25,13 +27,14 @@ const std::string kIni = std::string(SLAMNAV_SOURCE_DIR) + "/ini/slam-2d.ini";
 
 struct Mapped {
   double ate_m = 0;
-  slam::LoopRecord injected;
+  std::vector<slam::LoopRecord> injected;
   std::size_t removed = 0;
 };
 
-// Maps carmen/intel; after scan `inject_at` adds the newest accepted loop again with its
-// measurement displaced by (dx, dy, dyaw) — a wrong loop the verification would never accept.
-Mapped mapWithWrongLoop(double max_chi2, std::size_t inject_at, const common::Pose2& offset) {
+// Maps carmen/intel; after scan `inject_at` (and every `every` scans after it) adds the newest
+// accepted loop again with its measurement displaced by `offset` — a wrong loop the verification
+// would never accept.
+Mapped mapWithWrongLoop(double max_chi2, std::size_t inject_at, const common::Pose2& offset, std::size_t every = 0) {
   config::Loader loader(config::IniFile::load(kIni));
   const io::IngestParams ingest = io::loadIngestParams(loader);
   slam::Slam2DConfig cfg = slam::loadSlam2DConfig(loader);
@@ -39,7 +42,8 @@ Mapped mapWithWrongLoop(double max_chi2, std::size_t inject_at, const common::Po
   slam::Slam2D slam(cfg);
   slam::WheelOdometryTracker wheel;
   io::MeasurementStream stream(kShared + "/carmen/intel.log.gz", ingest);
-  std::size_t scans = 0, injected = static_cast<std::size_t>(-1);
+  std::size_t scans = 0;
+  std::vector<std::size_t> injected;
   while (auto m = stream.next()) {
     if (m->kind == io::SensorKind::WheelOdometry && m->odometry) wheel.addOdometry(m->stamp_s, *m->odometry);
     if (m->kind != io::SensorKind::Scan2D) continue;
@@ -48,12 +52,13 @@ Mapped mapWithWrongLoop(double max_chi2, std::size_t inject_at, const common::Po
     odometry::PolarScan polar = odometry::toPolarScan(*obs);
     polar.stamp_s = m->stamp_s;
     slam.addScan(polar, wheel.atScan(m->stamp_s, m->odometry));
-    if (++scans == inject_at) {
+    ++scans;
+    if (scans == inject_at || (every > 0 && scans > inject_at && (scans - inject_at) % every == 0)) {
       const auto& loops = slam.loops();
       for (std::size_t i = loops.size(); i-- > 0;)
         if (loops[i].decision.accepted) {
           const slam::LoopRecord& real = loops[i];
-          injected = loops.size();
+          injected.push_back(loops.size());
           slam.injectLoop(real.candidate, real.current, real.decision.T_cand_cur * offset, real.decision.information,
                           "injected wrong loop");
           break;
@@ -62,8 +67,8 @@ Mapped mapWithWrongLoop(double max_chi2, std::size_t inject_at, const common::Po
   }
   slam.finish();
   Mapped out;
-  EXPECT_NE(injected, static_cast<std::size_t>(-1)) << "no accepted loop to copy by scan " << inject_at;
-  if (injected < slam.loops().size()) out.injected = slam.loops()[injected];
+  EXPECT_FALSE(injected.empty()) << "no accepted loop to copy by scan " << inject_at;
+  for (const std::size_t i : injected) out.injected.push_back(slam.loops().at(i));
   out.removed = slam.stats().loops_removed;
   eval::Trajectory est;
   for (const auto& p : slam.trajectory()) est.appendPlanar(p.stamp_s, p.pose);
@@ -72,17 +77,23 @@ Mapped mapWithWrongLoop(double max_chi2, std::size_t inject_at, const common::Po
 }
 }  // namespace
 
-TEST(LoopConsistency, WrongLoopInRealGraphIsRemovedAndMapStaysWithinBound) {
-  const common::Pose2 wrong(2.0, 0.0, 10.0 * M_PI / 180.0);  // 2 m / 10 deg off the real relative pose
-  const Mapped on = mapWithWrongLoop(10.0, 600, wrong);
-  EXPECT_FALSE(on.injected.decision.accepted) << on.injected.decision.reason;
-  EXPECT_NE(on.injected.decision.reason.find("inconsistent with the graph"), std::string::npos)
-      << on.injected.decision.reason;
-  EXPECT_EQ(on.injected.final_weight, -1.0);  // not in the final graph
-  EXPECT_LT(on.ate_m, 0.10);                  // 0.076 without the wrong loop
-  const Mapped off = mapWithWrongLoop(0.0, 600, wrong);
-  EXPECT_TRUE(off.injected.decision.accepted);
-  EXPECT_GT(off.ate_m, on.ate_m);  // the kernel alone lets the wrong loop bend the map
+TEST(LoopConsistency, WrongLoopsInRealGraphAreRemovedAndMapStaysWithinBound) {
+  // 13 wrong loops (scans 300, 350, ..., 900), each a real verified loop displaced by 1 m / 5 deg.
+  const common::Pose2 wrong(1.0, 0.0, 5.0 * M_PI / 180.0);
+  const Mapped on = mapWithWrongLoop(10.0, 300, wrong, 50);
+  ASSERT_EQ(on.injected.size(), 13u);
+  for (const auto& w : on.injected) {
+    EXPECT_FALSE(w.decision.accepted) << w.candidate << " -> " << w.current << ": " << w.decision.reason;
+    EXPECT_NE(w.decision.reason.find("inconsistent with the graph"), std::string::npos) << w.decision.reason;
+    EXPECT_EQ(w.final_weight, -1.0);  // not in the final graph
+  }
+  EXPECT_LT(on.ate_m, 0.08);  // 0.0755 without any wrong loop
+  // Check off: the same loops stay in; the Huber kernel alone limits but does not undo their pull.
+  const Mapped off = mapWithWrongLoop(0.0, 300, wrong, 50);
+  for (const auto& w : off.injected) EXPECT_TRUE(w.decision.accepted);
+  EXPECT_GT(off.ate_m, on.ate_m + 0.001);
+  std::printf("13 wrong loops: check on: ATE %.4f m, %zu removed; check off: ATE %.4f m\n", on.ate_m, on.removed,
+              off.ate_m);
 }
 
 TEST(LoopConsistency, PairwiseCycleAgreesForConsistentLoopsAndNotForDisplacedOne) {
