@@ -48,8 +48,14 @@ Registration3DResult LidarOdometry3D::update(const Cloud3& cloud, const Eigen::I
     opt.prior_information = prior_information;
     opt.max_correspondence_m = pairingDistance();
     // A wide-basin start (off by default): yaw / x / y around the prediction.
-    last_search_ = searchGuess3D(cloud, map_.target(), predicted, p_.guess_search);
+    if (p_.guess_search_when == "always" || last_trouble_) {
+      last_search_ = searchGuess3D(cloud, map_.target(), predicted, p_.guess_search);
+    } else {
+      last_search_ = GuessSearch3DResult{};
+      last_search_.T_target_source = predicted;
+    }
     r = matcher_->align(cloud, map_.target(), last_search_.T_target_source, opt);
+    last_trouble_ = !r.converged || r.degenerate || r.termination == termination::kMaxIterations;
     if (!r.converged) r.T_target_source = predicted;
     // 3. Learn how wrong the prediction was.
     if (r.converged) adaptThreshold(predicted, r.T_target_source);

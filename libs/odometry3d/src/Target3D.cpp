@@ -199,7 +199,7 @@ void Target3D::removeFarFrom(const Eigen::Vector3d& c, double radius_m) {
   }
 }
 
-void Target3D::shrinkTo(std::size_t max_points, const Eigen::Vector3d& c) {
+void Target3D::shrinkTo(std::size_t max_points, const Eigen::Vector3d& c, int thin_to_points) {
   if (n_points_ <= max_points) return;
   std::vector<std::pair<double, VoxelKey>> byDist;
   byDist.reserve(voxels_.size());
@@ -208,6 +208,21 @@ void Target3D::shrinkTo(std::size_t max_points, const Eigen::Vector3d& c) {
     byDist.emplace_back((Eigen::Vector3d(k.x + 0.5, k.y + 0.5, k.z + 0.5) * params_.voxel_m - c).squaredNorm(), k);
   }
   std::sort(byDist.begin(), byDist.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  // 1. Thin the farthest voxels (statistics, Gaussian and plane kept).
+  if (thin_to_points > 0) {
+    const std::size_t keep = std::size_t(thin_to_points);
+    for (const auto& e : byDist) {
+      if (n_points_ <= max_points) return;
+      Voxel& v = voxels_.find(e.second)->second;
+      if (v.points.size() <= keep) continue;
+      n_points_ -= v.points.size() - keep;
+      v.points.resize(keep);
+      v.normals.resize(keep);
+      v.has_normal.resize(keep);
+      v.normals_done = std::min<std::uint32_t>(v.normals_done, std::uint32_t(keep));
+    }
+  }
+  // 2. Drop the farthest voxels.
   for (const auto& e : byDist) {
     if (n_points_ <= max_points) break;
     auto it = voxels_.find(e.second);

@@ -102,7 +102,7 @@ Run runOne(const std::string& name, const Sequence3D& seq, Step step) {
                 << fmt(Eigen::AngleAxisd(dg.rotation()).angle() * 180 / M_PI, 2) << " deg, err "
                 << fmt(100 * E.translation().norm(), 1) << " cm (" << fmt(100 * E.translation().x(), 1) << " " << fmt(100 * E.translation().y(), 1) << " " << fmt(100 * E.translation().z(), 1) << ") " << fmt(Eigen::AngleAxisd(E.rotation()).angle() * 180 / M_PI, 3)
                 << " deg, est " << fmt(100 * de.translation().norm(), 1) << " cm "
-                << fmt(Eigen::AngleAxisd(de.rotation()).angle() * 180 / M_PI, 2) << " deg " << (o.ok ? "ok" : "FAIL") << " " << o.why << " " << o.detail << "\n";
+                << fmt(Eigen::AngleAxisd(de.rotation()).angle() * 180 / M_PI, 2) << " deg rv gt " << (Eigen::AngleAxisd(dg.rotation()).angle() * 180 / M_PI * Eigen::AngleAxisd(dg.rotation()).axis()).transpose().format(Eigen::IOFormat(2)) << " est " << (Eigen::AngleAxisd(de.rotation()).angle() * 180 / M_PI * Eigen::AngleAxisd(de.rotation()).axis()).transpose().format(Eigen::IOFormat(2)) << " " << (o.ok ? "ok" : "FAIL") << " " << o.why << " " << o.detail << "\n";
     }
     r.poses.push_back(o.T_odom_base);
     r.map_size.push_back(o.map_size);
@@ -130,17 +130,24 @@ struct MotionModel {
 };
 
 enum class Deskew { None, ToStart, ToMiddle };
+enum class Guess { Off, Always, AfterTroubleP2p };
 
 Step scanToMap(const std::string& method, const Preprocess3DParams& pre, Deskew mode = Deskew::ToMiddle,
-               bool voxel_planes = true, bool guess_search = false) {
+               bool voxel_planes = true, Guess guess = Guess::Off) {
   LidarOdometry3DParams p;
   p.matcher.method = method;
-  if (guess_search) {  // the wide-basin start (libs/odometry3d GuessSearch3D.h; off by default)
+  if (guess != Guess::Off) {  // the wide-basin start (libs/odometry3d GuessSearch3D.h; off by default)
     p.guess_search.yaw_window_deg = 9;
     p.guess_search.yaw_step_deg = 1.5;
     p.guess_search.translation_window_m = 0.5;
     p.guess_search.translation_step_m = 0.25;
     p.guess_search.max_points = 150;
+  }
+  if (guess == Guess::AfterTroubleP2p) {
+    // [odometry3d] guess_search_when = after_trouble, [matcher3d] point_to_point_weight = 1: pairs
+    // without a target normal (cones, poles, clutter) at full weight.
+    p.guess_search_when = "after_trouble";
+    p.matcher.point_to_point_weight = 1.0;
   }
   if (!voxel_planes) {  // the old k-NN normals: [local_map3d] normal_neighbours = 10, normal_max_planarity = 0.15
     p.local_map.target.normal_neighbours = 10;
@@ -169,6 +176,10 @@ Step scanToMap(const std::string& method, const Preprocess3DParams& pre, Deskew 
       d << "corr " << fmt(100 * corr.translation().norm(), 1) << " cm " << fmt(Eigen::AngleAxisd(corr.rotation()).angle() * 180 / M_PI, 2)
         << " deg it " << r.iterations << " overlap " << fmt(r.overlap, 2) << " fit " << fmt(100 * r.fitness_m, 1) << " cm, pts "
         << c.size() << " map " << odo->localMapSize() << " thr " << fmt(odo->pairingDistance(), 2);
+      // Median ground height 6..12 m ahead / behind in the base frame: shows the base's pitch.
+      { std::vector<float> zf, zb; for (Eigen::Index i = 0; i < c.xyz.cols(); ++i) { const auto q = c.xyz.col(i); if (std::abs(q.y()) < 3 && q.z() < 1.0) { if (q.x() > 6 && q.x() < 12) zf.push_back(q.z()); if (q.x() < -6 && q.x() > -12) zb.push_back(q.z()); } }
+        auto med = [](std::vector<float> v) { if (v.empty()) return double(NAN); std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end()); return double(v[v.size() / 2]); };
+        d << " zfront " << fmt(med(zf), 3) << " zback " << fmt(med(zb), 3); }
       d << " support " << r.localizability.transpose().format(Eigen::IOFormat(0));
       if (r.degenerate) d << " basis0 " << r.degenerate_basis.col(0).transpose().format(Eigen::IOFormat(2));
       o.detail = d.str();
@@ -433,7 +444,9 @@ int main(int argc, char** argv) {
         if (only.empty() || name == only) runs.push_back(runOne(name, s, std::move(step)));
       };
       add("ours scan-to-map icp", scanToMap("icp", pre));
-      add("ours scan-to-map icp + guess search", scanToMap("icp", pre, Deskew::ToMiddle, true, true));
+      add("ours scan-to-map icp + guess search", scanToMap("icp", pre, Deskew::ToMiddle, true, Guess::Always));
+      add("ours scan-to-map icp + guess search after trouble, p2p weight 1",
+          scanToMap("icp", pre, Deskew::ToMiddle, true, Guess::AfterTroubleP2p));
       add("ours scan-to-map ndt", scanToMap("ndt", pre));
       add("ours scan-to-map icp, k-NN normals", scanToMap("icp", pre, Deskew::ToMiddle, false));
       add("ours scan-to-map icp, deskew to start", scanToMap("icp", pre, Deskew::ToStart));

@@ -96,3 +96,78 @@ TEST(LidarOdometry3D, LocalMapStaysBounded) {
   }
   EXPECT_GT(capped.size(), 4000u);
 }
+
+TEST(LidarOdometry3D, ThinningUnderTheCapKeepsFarWallsAndTheNearMapWhole) {
+  // A long corridor driven 3 m per sweep with a cap the radius alone would exceed: dropping the
+  // farthest voxels loses the far walls; thinning them first keeps every voxel near the pose
+  // whole and far voxels (with their plane) in the map.
+  const auto world = corridor(2000.f, 0.3f);
+  LocalMap3DParams p;
+  p.radius_m = 1000;
+  p.max_points = 8000;
+  LocalMap3D drop(p);
+  p.thin_points_per_voxel = 3;
+  LocalMap3D thin(p);
+  Eigen::Isometry3d T;
+  for (int k = 0; k < 30; ++k) {
+    T = pose(-900 + 3.0 * k, 0, 1.5, 0, 0, 0);
+    const Cloud3 c = observe(world, T, 40.f);
+    drop.update(c, T);
+    thin.update(c, T);
+    ASSERT_LE(thin.size(), p.max_points);
+  }
+  auto farthest = [&](const LocalMap3D& m) {
+    double d = 0;
+    const Eigen::Matrix3Xf pts = m.target().points();
+    for (Eigen::Index i = 0; i < pts.cols(); ++i) d = std::max(d, (pts.col(i).cast<double>() - T.translation()).norm());
+    return d;
+  };
+  auto within = [&](const LocalMap3D& m, double r) {
+    std::size_t n = 0;
+    const Eigen::Matrix3Xf pts = m.target().points();
+    for (Eigen::Index i = 0; i < pts.cols(); ++i) n += (pts.col(i).cast<double>() - T.translation()).norm() < r;
+    return n;
+  };
+  EXPECT_GT(thin.target().voxelCount(), drop.target().voxelCount() * 3 / 2);
+  EXPECT_GT(farthest(thin), farthest(drop) + 10.0);
+  EXPECT_EQ(within(thin, 10.0), within(drop, 10.0));  // near the pose nothing was thinned
+  EXPECT_GT(thin.size(), 7000u);                        // and the cap is used, not undershot
+}
+
+TEST(LidarOdometry3D, GuessSearchAfterTroubleRunsOnlyAfterADegenerateOrFailedSweep) {
+  // A corridor: every sweep is degenerate along the axis, so after the first registration the
+  // search runs; in the room (observable) it never runs after the first sweep.
+  const BoxWorld room;
+  LidarOdometry3DParams p;
+  p.guess_search.yaw_window_deg = 3;
+  p.guess_search.translation_window_m = 0.25;
+  p.guess_search.min_height_m = 0.3;
+  p.guess_search_when = "after_trouble";
+  LidarOdometry3D odo(p);
+  int searched = 0;
+  bool trouble = false;  // what the odometry saw on the sweep before
+  for (int k = 0; k < 6; ++k) {
+    Cloud3 c = preprocess(scanVlp16(room, truthAt(k), 0.01f), Preprocess3DParams{});
+    c.stamp_s = 0.1 * k;
+    const auto r = odo.update(c, odo.predictConstantVelocity(c.stamp_s), Matrix6d::Zero());
+    ASSERT_TRUE(r.converged) << k;
+    const int hyp = odo.lastGuessSearch().hypotheses;
+    searched += hyp > 0;
+    if (k > 0) EXPECT_EQ(hyp > 0, trouble) << k;  // searched exactly after a troubled sweep
+    trouble = !r.converged || r.degenerate || r.termination == termination::kMaxIterations;
+  }
+  EXPECT_LE(searched, 2);
+  const auto world = corridor(400.f, 0.15f);
+  LidarOdometry3D corr(p);
+  const Eigen::Isometry3d base = pose(0, 0, 1.5, 0, 0, 0);
+  searched = 0;
+  for (int k = 0; k < 5; ++k) {
+    Cloud3 c = preprocess(observe(world, base * pose(0.5 * k, 0, 0, 0, 0, 0), 30.f, 0.005f, unsigned(k + 1)),
+                          Preprocess3DParams{});
+    c.stamp_s = 0.1 * k;
+    const auto r = corr.update(c, corr.predictConstantVelocity(c.stamp_s), Matrix6d::Zero());
+    if (k >= 2) searched += corr.lastGuessSearch().hypotheses > 0;
+    (void)r;
+  }
+  EXPECT_EQ(searched, 3);  // every sweep after a degenerate one
+}

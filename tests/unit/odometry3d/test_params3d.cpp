@@ -54,5 +54,10 @@ TEST(Odometry3DParams, BadValuesNameTheKey) {
   EXPECT_NE(errorOf("[local_map3d]\nvoxel_m = -1\n").find("voxel_m"), std::string::npos);
   EXPECT_NE(errorOf("[odometry3d]\nmin_threshold_m = 2\nmax_threshold_m = 1\n").find("max_threshold_m"),
             std::string::npos);
+  EXPECT_NE(errorOf("[local_map3d]\nmax_points_per_voxel = 10\nthin_points_per_voxel = 12\n").find("thin_points_per_voxel"),
+            std::string::npos);
+  EXPECT_NE(errorOf("[odometry3d]\nguess_search_when = sometimes\n").find("guess_search_when"), std::string::npos);
+  EXPECT_NE(errorOf("[odometry3d]\nguess_yaw_step_deg = 0\n").find("guess_yaw_step_deg"), std::string::npos);
+  EXPECT_EQ(errorOf("[odometry3d]\nguess_search_when = after_trouble\nguess_yaw_window_deg = 9\n"), "");
   EXPECT_EQ(errorOf("[matcher3d]\nmethod = ndt\n"), "");
 }

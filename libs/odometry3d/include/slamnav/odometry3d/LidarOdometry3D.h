@@ -14,6 +14,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 
 #include "slamnav/odometry3d/GuessSearch3D.h"
 #include "slamnav/odometry3d/LocalMap3D.h"
@@ -24,7 +25,7 @@ namespace slamnav::odometry3d {
 struct LidarOdometry3DParams {
   Matcher3DParams matcher;     ///< [matcher3d], not visited here
   LocalMap3DParams local_map;  ///< [local_map3d], not visited here
-  GuessSearch3DParams guess_search;  ///< [guess_search3d], not visited here (default: off)
+  GuessSearch3DParams guess_search;  ///< the guess_* keys below (default: off)
   // Adaptive pairing distance (KISS-ICP, Vizzo et al. RA-L 2023, eq. 4): 3 sigma of
   // the recent prediction errors, from initial_threshold_m until enough motion.
   // Pairing beyond [local_map3d] voxel_m is not searched (27 voxels at most).
@@ -36,6 +37,10 @@ struct LidarOdometry3DParams {
   /// Also add sweeps that failed to register, at the prediction (KISS-ICP always inserts):
   /// without it one failure starves the map and every later sweep fails too.
   bool insert_unregistered = true;
+  /// When the wide-basin guess search (guess_search, off unless its windows are > 0) runs:
+  /// "always", or "after_trouble": only after a sweep that was flagged degenerate, failed, or
+  /// stopped at max_iterations (the prediction of the next one is then the suspect).
+  std::string guess_search_when = "always";
 
   template <class V>
   void visit(V& v) {
@@ -45,6 +50,23 @@ struct LidarOdometry3DParams {
     v.field("threshold_range_m", threshold_range_m, "rotation lever arm of the threshold", config::positive());
     v.field("min_motion_m", min_motion_m, "smaller motions do not adapt the threshold", config::nonNegative());
     v.field("insert_unregistered", insert_unregistered, "add failed sweeps to the map at the prediction");
+    v.field("guess_search_when", guess_search_when, "always | after_trouble (degenerate, failed or max_iterations)",
+            config::Choices{{"always", "after_trouble"}});
+    v.field("guess_yaw_window_deg", guess_search.yaw_window_deg, "guess search: yaw half-width (0 = off)",
+            config::nonNegative());
+    v.field("guess_yaw_step_deg", guess_search.yaw_step_deg, "guess search: yaw step", config::positive());
+    v.field("guess_translation_window_m", guess_search.translation_window_m,
+            "guess search: x / y half-width (0 = off)", config::nonNegative());
+    v.field("guess_translation_step_m", guess_search.translation_step_m, "guess search: x / y step",
+            config::positive());
+    v.field("guess_score_distance_m", guess_search.score_distance_m, "guess search: distance of a scoring point",
+            config::positive());
+    v.field("guess_min_height_m", guess_search.min_height_m, "guess search: height of a used point above the low points",
+            config::nonNegative());
+    v.field("guess_max_points", guess_search.max_points, "guess search: points scored per hypothesis",
+            config::between(10, 100000));
+    v.field("guess_min_gain", guess_search.min_gain, "guess search: score ratio over the guess to move it",
+            config::atLeast(1.0));
   }
   void validate() const {
     if (max_threshold_m < min_threshold_m) throw config::InvalidParam("max_threshold_m", "must be >= min_threshold_m");
@@ -88,6 +110,7 @@ class LidarOdometry3D {
   double error_sum2_ = 0;  ///< adaptive threshold statistics
   int error_count_ = 0;
   GuessSearch3DResult last_search_;
+  bool last_trouble_ = false;  ///< the last sweep was degenerate / failed / at max_iterations
 };
 
 }  // namespace slamnav::odometry3d

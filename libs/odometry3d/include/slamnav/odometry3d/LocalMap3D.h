@@ -15,14 +15,24 @@ struct LocalMap3DParams {
   Target3DParams target;      ///< voxel, points per voxel, normals, NDT cells
   double radius_m = 100.0;    ///< voxels farther from the pose are dropped (>= the sweep's max range)
   std::size_t max_points = 300000;  ///< hard cap: the farthest voxels go first
+  /// Under the cap, the farthest voxels are first thinned to this many points (their Gaussian and
+  /// plane stay, so far walls keep constraining x / y / yaw) before any voxel is dropped; 0 = drop only.
+  int thin_points_per_voxel = 0;
 
   template <class V>
   void visit(V& v) {
     target.visit(v);
     v.field("radius_m", radius_m, "local map radius around the pose", config::positive());
     v.field("max_points", max_points, "hard cap on the local map's points", config::atLeast(100));
+    v.field("thin_points_per_voxel", thin_points_per_voxel,
+            "over the cap: thin the farthest voxels to this many points before dropping any (0 = drop only)",
+            config::between(0, 10000));
   }
-  void validate() const { target.validate(); }
+  void validate() const {
+    target.validate();
+    if (thin_points_per_voxel > target.max_points_per_voxel)
+      throw config::InvalidParam("thin_points_per_voxel", "must be <= max_points_per_voxel");
+  }
 };
 
 class LocalMap3D {

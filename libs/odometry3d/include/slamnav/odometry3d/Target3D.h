@@ -79,8 +79,10 @@ class Target3D {
   void insert(const Eigen::Matrix3Xf& points);
   /// Drop every voxel whose centre is farther than radius_m from `centre`.
   void removeFarFrom(const Eigen::Vector3d& centre, double radius_m);
-  /// Drop the farthest voxels from `centre` until at most max_points are kept.
-  void shrinkTo(std::size_t max_points, const Eigen::Vector3d& centre);
+  /// Bring the map to at most max_points: with thin_to_points > 0 the farthest voxels from `centre`
+  /// first keep only their first thin_to_points points (their Gaussian and plane stay: a far wall
+  /// keeps constraining the pose), then, if still over, the farthest voxels are dropped.
+  void shrinkTo(std::size_t max_points, const Eigen::Vector3d& centre, int thin_to_points = 0);
 
   struct Neighbour {
     Eigen::Vector3f point;
