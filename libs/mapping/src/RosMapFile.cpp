@@ -8,6 +8,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
+#include <type_traits>
+#include <vector>
 
 #include "RosMapYaml.h"
 #include "slamnav/common/AtomicFile.h"
@@ -23,14 +25,22 @@ std::string writeRosMap(const std::string& yaml_path, const mrpt::maps::COccupan
                         const OccupancyThresholds& thresholds) {
   const std::string png_path = fs::path(yaml_path).replace_extension(".png").string();
   const int w = int(grid.getSizeX()), h = int(grid.getSizeY());
+  // The pixel of every possible cell value (its log-odds integer), classified
+  // once: the same pixels as classifying getCell(cx, cy) cell by cell.
+  using Cell = mrpt::maps::COccupancyGridMap2D::cellType;
+  using UCell = std::make_unsigned_t<Cell>;
+  constexpr std::size_t kValues = std::size_t(1) << (8 * sizeof(Cell));
+  std::vector<uchar> pixel(kValues);
+  for (std::size_t v = 0; v < kValues; ++v) switch (classifyCell(grid.l2p(Cell(UCell(v))), thresholds)) {
+      case CellClass::Occupied: pixel[v] = 0; break;
+      case CellClass::Free: pixel[v] = 254; break;
+      case CellClass::Unknown: pixel[v] = 205; break;
+    }
   cv::Mat img(h, w, CV_8UC1);
   for (int cy = 0; cy < h; ++cy) {
     uchar* row = img.ptr<uchar>(h - 1 - cy);  // image row 0 is the top: the largest y
-    for (int cx = 0; cx < w; ++cx) switch (classifyCell(grid.getCell(cx, cy), thresholds)) {
-        case CellClass::Occupied: row[cx] = 0; break;
-        case CellClass::Free: row[cx] = 254; break;
-        case CellClass::Unknown: row[cx] = 205; break;
-      }
+    const Cell* cells = grid.getRow(cy);
+    for (int cx = 0; cx < w; ++cx) row[cx] = pixel[UCell(cells[cx])];
   }
   std::vector<uchar> png;
   // Three grey levels in long runs: zlib's RLE strategy at level 1 (OpenCV's
