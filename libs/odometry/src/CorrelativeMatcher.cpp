@@ -1,6 +1,7 @@
 #include "slamnav/odometry/CorrelativeMatcher.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 
 #include "slamnav/odometry/IcpMatcher.h"
@@ -17,6 +18,10 @@ struct Candidate {
 struct RotatedScans {
   std::vector<double> yaw;
   std::vector<std::vector<Eigen::Vector2i>> cells;
+  /// Per yaw: each cell's row-major index (y * width + x) and the cells'
+  /// bounding box (min x, min y, max x, max y), for the all-inside fast path.
+  std::vector<std::vector<long>> flat;
+  std::vector<Eigen::Vector4i> box;
 };
 
 RotatedScans rotate(const Points2& src, const LikelihoodGrid& grid, const common::Pose2& guess,
@@ -37,17 +42,35 @@ RotatedScans rotate(const Points2& src, const LikelihoodGrid& grid, const common
     const Eigen::Matrix2d R = T.rotation();
     const Eigen::Vector2d t = T.translation();
     for (const auto& q : src) c.push_back(grid.cellOf(R * q + t));
+    std::vector<long> f;
+    f.reserve(c.size());
+    Eigen::Vector4i b(INT_MAX, INT_MAX, INT_MIN, INT_MIN);
+    for (const auto& cell : c) {
+      f.push_back(long(cell.y()) * long(grid.width()) + long(cell.x()));
+      b = Eigen::Vector4i(std::min(b(0), cell.x()), std::min(b(1), cell.y()), std::max(b(2), cell.x()),
+                          std::max(b(3), cell.y()));
+    }
     out.yaw.push_back(guess.yaw + k * step);
     out.cells.push_back(std::move(c));
+    out.flat.push_back(std::move(f));
+    out.box.push_back(b);
   }
   return out;
 }
 
-float score(const LikelihoodGrid& g, const std::vector<Eigen::Vector2i>& cells, int h, int dx, int dy) {
+float score(const LikelihoodGrid& g, const RotatedScans& scans, int angle, int h, int dx, int dy) {
   // Same sum, same order as summing g.at(h, ...) over the cells.
   const float* level = g.level(h);
-  const unsigned W = unsigned(g.width()), H = unsigned(g.height());
+  const auto& cells = scans.cells[std::size_t(angle)];
+  const Eigen::Vector4i& b = scans.box[std::size_t(angle)];
   float s = 0.f;
+  if (b(0) + dx >= 0 && b(1) + dy >= 0 && b(2) + dx < g.width() && b(3) + dy < g.height()) {
+    // Every cell inside: no per-cell bounds test, same terms in the same order.
+    const long offset = long(dy) * long(g.width()) + long(dx);
+    for (const long f : scans.flat[std::size_t(angle)]) s += level[f + offset];
+    return s / float(cells.size());
+  }
+  const unsigned W = unsigned(g.width()), H = unsigned(g.height());
   for (const auto& c : cells) {
     const unsigned ix = unsigned(c.x() + dx), iy = unsigned(c.y() + dy);
     s += (ix < W && iy < H) ? level[std::size_t(iy) * W + ix] : 0.f;
@@ -80,7 +103,7 @@ struct Search {
         for (int ox : {0, s}) {
           const int dx = c.dx + ox, dy = c.dy + oy;
           if (dx > window || dy > window) continue;
-          kids[nk++] = {c.angle, dx, dy, score(grid, scans.cells[std::size_t(c.angle)], h - 1, dx, dy)};
+          kids[nk++] = {c.angle, dx, dy, score(grid, scans, c.angle, h - 1, dx, dy)};
           ++nodes;
         }
       branch(kids, nk, h - 1);
@@ -109,7 +132,7 @@ WideSearchResult CorrelativeMatcher::search(const Points2& source, const Likelih
   std::vector<Candidate> roots;
   for (int a = 0; a < int(scans.yaw.size()); ++a)
     for (int dy = -w; dy <= w; dy += step)
-      for (int dx = -w; dx <= w; dx += step) roots.push_back({a, dx, dy, score(grid, scans.cells[std::size_t(a)], top, dx, dy)});
+      for (int dx = -w; dx <= w; dx += step) roots.push_back({a, dx, dy, score(grid, scans, a, top, dx, dy)});
   s.nodes = roots.size();
   s.branch(roots.data(), roots.size(), top);
   out.nodes = s.nodes;
