@@ -34,6 +34,12 @@ Eigen::Vector3d ImuVelocityFilter::predict(const Eigen::Matrix3d& R0, const imu:
 
 void ImuVelocityFilter::correct(const Eigen::Vector3d& position_m, const Eigen::Matrix3Xd& unobserved,
                                 const Eigen::Matrix3d& covariance) {
+  correctWithCovariance(position_m, unobserved,
+                        covariance + Eigen::Matrix3d::Identity() * (p_.position_sigma_m * p_.position_sigma_m));
+}
+
+void ImuVelocityFilter::correctWithCovariance(const Eigen::Vector3d& position_m, const Eigen::Matrix3Xd& unobserved,
+                                              const Eigen::Matrix3d& covariance) {
   // Measured directions: the orthogonal complement of `unobserved`.
   Eigen::Matrix3d measured = Eigen::Matrix3d::Identity();
   if (unobserved.cols() > 0) {
@@ -50,9 +56,7 @@ void ImuVelocityFilter::correct(const Eigen::Vector3d& position_m, const Eigen::
   // tiny regulariser off it, the update leaves the unmeasured directions as predicted.
   Eigen::Matrix<double, 3, 6> H = Eigen::Matrix<double, 3, 6>::Zero();
   H.leftCols<3>() = measured;
-  const double s2 = p_.position_sigma_m * p_.position_sigma_m;
-  const Eigen::Matrix3d Rm =
-      measured * (s2 * Eigen::Matrix3d::Identity() + covariance) * measured + 1e6 * (Eigen::Matrix3d::Identity() - measured);
+  const Eigen::Matrix3d Rm = measured * covariance * measured + 1e6 * (Eigen::Matrix3d::Identity() - measured);
   const Eigen::Matrix3d S = H * P_ * H.transpose() + Rm;
   const Eigen::Matrix<double, 6, 3> K = P_ * H.transpose() * S.inverse();
   Eigen::Matrix<double, 6, 1> x;

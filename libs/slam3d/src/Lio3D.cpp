@@ -206,6 +206,7 @@ SweepResult Lio3D::processSweep(const Cloud3& sweep) {
   // when they cover the interval.
   Eigen::Isometry3d pred = odo_.predictConstantVelocity(stamp + t_ref) * M_ref.inverse();
   Matrix6d prior = Matrix6d::Zero();
+  bool imu_translated = false;  // this sweep's translation predicted by the IMU velocity filter
   if (prev_stamp_s_ && cfg_.lio.use_imu && imu_.covers(*prev_stamp_s_, stamp)) {
     const double dt = stamp - *prev_stamp_s_;
     const Eigen::Matrix3d dR = imu_.rotationsAt(*prev_stamp_s_, {stamp}, bias_.gyro_radps).front();
@@ -224,6 +225,7 @@ SweepResult Lio3D::processSweep(const Cloud3& sweep) {
           velocity_.predict(prev_T_odom_base_.linear(), pre, g_odom, cfg_.imu_noise.accel_noise_density);
       pred.translation() = p_imu - pred.linear() * imu_lever_;
       ++stats_.imu_translation_predicted;
+      imu_translated = true;
     }
   } else if (velocity_.active()) {
     velocity_.deactivate();  // an IMU gap: constant velocity from here on
@@ -232,9 +234,22 @@ SweepResult Lio3D::processSweep(const Cloud3& sweep) {
   bool wheel_predicted = false;
   if (prev_stamp_s_ && cfg_.lio.use_wheel_odometry && cfg_.wheel.prediction) {
     if (const auto inc = wheel_.increment(*prev_stamp_s_, stamp)) {
-      pred.translation() = prev_T_odom_base_ * Eigen::Vector3d(inc->x, inc->y, 0.0);
+      const Eigen::Vector3d p_wheel = prev_T_odom_base_ * Eigen::Vector3d(inc->x, inc->y, 0.0);
+      if (imu_translated) {
+        // With the IMU filter running: the wheels are a planar measurement of this sweep's position
+        // (std a fraction of the distance, as their factors), fused with the IMU's dead reckoning.
+        const double d = std::hypot(inc->x, inc->y);
+        const double sx = std::max(cfg_.wheel.sigma_min_m, cfg_.wheel.sigma_distance_fraction * d);
+        const double sy = std::max(cfg_.wheel.sigma_min_m, cfg_.wheel.sigma_lateral_fraction * d);
+        const Eigen::Matrix3d R0 = prev_T_odom_base_.linear();
+        const Eigen::Matrix3d cov = R0 * Eigen::Vector3d(sx * sx, sy * sy, 0.0).asDiagonal() * R0.transpose();
+        velocity_.correctWithCovariance(p_wheel + pred.linear() * imu_lever_, Eigen::Matrix3Xd(R0.col(2)), cov);
+        pred.translation() = velocity_.position() - pred.linear() * imu_lever_;
+      } else {
+        pred.translation() = p_wheel;
+        wheel_predicted = true;
+      }
       ++stats_.wheel_predicted;
-      wheel_predicted = true;
     }
   }
   const Eigen::Matrix3d R_guess = (pred * M_ref).linear();

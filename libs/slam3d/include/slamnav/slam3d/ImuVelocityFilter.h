@@ -46,6 +46,10 @@ class ImuVelocityFilter {
   /// position_sigma_m^2 (a weakly constrained direction the registration did not flag counts little).
   void correct(const Eigen::Vector3d& position_m, const Eigen::Matrix3Xd& unobserved,
                const Eigen::Matrix3d& covariance = Eigen::Matrix3d::Zero());
+  /// The same with the measurement's whole covariance given (no position_sigma_m added): e.g. a
+  /// wheel odometry increment, planar (its normal unobserved), std a fraction of the distance.
+  void correctWithCovariance(const Eigen::Vector3d& position_m, const Eigen::Matrix3Xd& unobserved,
+                             const Eigen::Matrix3d& covariance);
 
   const Eigen::Vector3d& position() const { return p_m_; }
   const Eigen::Vector3d& velocity() const { return v_mps_; }

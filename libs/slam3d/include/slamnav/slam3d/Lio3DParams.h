@@ -102,7 +102,9 @@ struct Lio3DParams {
 /// use_wheel_odometry is on and the log has it.
 struct Wheel3DParams {
   /// Translation of each sweep's prediction from the wheels (rotation from the gyro / constant
-  /// velocity): along a degenerate direction the front end keeps the prediction.
+  /// velocity): along a degenerate direction the front end keeps the prediction. With the IMU
+  /// velocity filter running ([lio3d] imu_translation) the wheel increment is a planar position
+  /// measurement in it (std as the factors' below), fused with the IMU's dead reckoning.
   bool prediction = true;
   /// Planar translation factors between keyframes: never, only on edges whose lidar registration
   /// was degenerate, or on every edge (the wheels' scale error then biases the whole map).
