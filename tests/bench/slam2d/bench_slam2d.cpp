@@ -259,7 +259,7 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   std::ostringstream table;
   table << "## 2D SLAM: slamnav map vs MRPT icp-slam\n\n"
-        << "Reproduce: `build/bin/bench_slam2d` (after `bash .ci/setup.sh`; about 4 min on the idle 2-core machine). "
+        << "Reproduce: `build/bin/bench_slam2d` (after `bash .ci/setup.sh`; about 3 min on the idle 2-core machine, 5.5 min at load 6). "
            "Same default `ini/slam-2d.ini` for "
            "every log; icp-slam runs `icp-slam_demo_LM.ini` on `slamnav convert`'s rawlog of the same log. ATE: RMSE "
            "after planar alignment over every ground-truth stamp; relations: Kümmerle et al. 2009 metric (ACES). "
