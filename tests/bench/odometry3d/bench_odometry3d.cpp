@@ -293,7 +293,8 @@ std::string table(const Sequence3D& s, std::vector<Run>& runs) {
     return nullptr;
   };
   o << "\n";
-  for (const char* ours : {"ours scan-to-map icp", "ours scan-to-map ndt", "ours f2f icp", "ours f2f ndt"})
+  for (const char* ours : {"ours scan-to-map icp", "ours scan-to-map icp + guess search after trouble, p2p weight 1",
+                           "ours scan-to-map ndt", "ours f2f icp", "ours f2f ndt"})
     for (const char* peer : {"PCL NDT f2f", "PCL GICP f2f"}) {
       const Run *a = find(ours), *b = find(peer);
       if (!a || !b) continue;
@@ -430,7 +431,10 @@ int main(int argc, char** argv) {
        << "and registers at the sweep's middle (\"deskew to start\": the old reference; README \"Deskew convention\").\n"
        << "Ours scan-to-map uses the defaults: voxel-plane normals ([local_map3d] normal_neighbours = 0,\n"
        << "normal_max_planarity = 0.05) and localizability degeneracy ([matcher3d] degeneracy_min_support = 10);\n"
-       << "\"k-NN normals\": the old values (10 neighbours, 0.15), as ini/lio-3d.ini still lists them.\n"
+       << "\"k-NN normals\": the old values (10 neighbours, 0.15), which ini/lio-3d.ini listed until 070887a.\n"
+       << "\"+ guess search\": [odometry3d] guess_yaw_window_deg = 9 (step 1.5), guess_translation_window_m = 0.5 (step 0.25),\n"
+       << "guess_max_points = 150 before every registration; \"after trouble, p2p weight 1\": the same search only after a\n"
+       << "degenerate / failed / max_iterations sweep (guess_search_when = after_trouble) and [matcher3d] point_to_point_weight = 1.\n"
        << "PCL 1.13 (Debian):\n"
        << "`NormalDistributionsTransform` (resolution 1 m), `IterativeClosestPoint` and `GeneralizedIterativeClosestPoint`\n"
        << "(max correspondence 1 m), frame-to-frame. RTE: translation error over 10 m segments (KITTI style).\n\n";
