@@ -6,6 +6,6 @@ slamnav_add_library(odometry3d
     src/Cloud3.cpp src/Deskew.cpp src/VoxelFilter.cpp src/GroundSegmentation.cpp src/LoamFeatures.cpp
     src/Preprocess3D.cpp src/Target3D.cpp src/GaussNewton3D.cpp src/IcpPointToPlane3D.cpp
     src/NdtMatcher3D.cpp src/HybridMatcher3D.cpp src/Registration3DFactory.cpp src/LocalMap3D.cpp
-    src/LidarOdometry3D.cpp src/GuessSearch3D.cpp
+    src/LidarOdometry3D.cpp src/GuessSearch3D.cpp src/VoxelSlotTable.cpp
   PUBLIC_DEPS slamnav::common slamnav::config Eigen3::Eigen
   PRIVATE_DEPS slamnav::odometry)

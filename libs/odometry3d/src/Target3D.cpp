@@ -10,8 +10,36 @@ namespace slamnav::odometry3d {
 Target3D::Target3D(const Target3DParams& p) : params_(p) {}
 
 Target3D::Target3D(const Eigen::Matrix3Xf& points, const Target3DParams& p) : params_(p) {
-  voxels_.reserve(std::size_t(points.cols()) / 4 + 16);
+  index_.reserve(std::size_t(points.cols()) / 4 + 16);
+  slots_.reserve(std::size_t(points.cols()) / 4 + 16);
+  pool_.reserve(std::size_t(points.cols()) / 4 + 16);
   insert(points);
+}
+
+Target3D::Voxel& Target3D::voxelAt(const VoxelKey& k) {
+  if (const std::uint32_t s = slots_.find(k); s != VoxelSlotTable::kNone) return pool_[s];
+  std::uint32_t s = std::uint32_t(pool_.size());
+  if (free_.empty()) {
+    pool_.emplace_back();
+  } else {
+    s = free_.back();
+    free_.pop_back();
+  }
+  index_.emplace(k, s);
+  slots_.insert(k, s);
+  return pool_[s];
+}
+
+const Target3D::Voxel* Target3D::find(const VoxelKey& k) const {
+  const std::uint32_t s = slots_.find(k);
+  return s == VoxelSlotTable::kNone ? nullptr : &pool_[s];
+}
+
+void Target3D::erase(const VoxelKey& k, std::uint32_t slot) {
+  n_points_ -= pool_[slot].points.size();
+  pool_[slot] = Voxel{};  // releases its buffers
+  free_.push_back(slot);
+  slots_.erase(k);
 }
 
 VoxelKey Target3D::keyOf(const Eigen::Vector3d& p) const {
@@ -29,7 +57,7 @@ void Target3D::insert(const Eigen::Matrix3Xf& points) {
     if (!p.allFinite()) continue;
     const Eigen::Vector3d pd = p.cast<double>();
     const VoxelKey k = keyOf(pd);
-    Voxel& v = voxels_[k];
+    Voxel& v = voxelAt(k);
     touched.insert(k);
     v.n += 1;
     v.sum += pd;
@@ -45,10 +73,10 @@ void Target3D::insert(const Eigen::Matrix3Xf& points) {
     ++n_points_;
   }
   // After the whole batch, so that the new points see each other.
-  for (const VoxelKey& k : touched) updateCell(voxels_[k]);
+  for (const VoxelKey& k : touched) updateCell(pool_[slots_.find(k)]);
   if (params_.normal_neighbours == 0) return;  // voxel planes: done in updateCell
   for (const VoxelKey& k : touched) {
-    Voxel& v = voxels_[k];
+    Voxel& v = pool_[slots_.find(k)];
     for (std::size_t j = v.normals_done; j < v.points.size(); ++j) computeNormal(v.points[j], v.normals[j], v.has_normal[j]);
     v.normals_done = std::uint32_t(v.points.size());
   }
@@ -95,9 +123,9 @@ void Target3D::computeNormal(const Eigen::Vector3f& p, Eigen::Vector3f& normal, 
   for (int x = lo.x; x <= hi.x; ++x)
     for (int y = lo.y; y <= hi.y; ++y)
       for (int z = lo.z; z <= hi.z; ++z) {
-        const auto it = voxels_.find({x, y, z});
-        if (it == voxels_.end()) continue;
-        for (const auto& q : it->second.points) {
+        const Voxel* v = find({x, y, z});
+        if (!v) continue;
+        for (const auto& q : v->points) {
           const float d2 = (q - p).squaredNorm();
           if (d2 <= r * r) nb.emplace_back(d2, q);
         }
@@ -150,7 +178,7 @@ std::optional<Target3D::Neighbour> Target3D::nearest(const Eigen::Vector3f& p, f
       }
     }
   };
-  if (const auto it = voxels_.find({cx, cy, cz}); it != voxels_.end()) scan(it->second);
+  if (const Voxel* v = find({cx, cy, cz})) scan(*v);
   // Squared distance from p to the slab [i, i + 1) * edge along one axis.
   auto gap2 = [edge](float q, int i) {
     const float lo = float(i) * edge, hi = lo + edge;
@@ -166,8 +194,7 @@ std::optional<Target3D::Neighbour> Target3D::nearest(const Eigen::Vector3f& p, f
       for (int z = z0; z <= z1; ++z) {
         if (x == cx && y == cy && z == cz) continue;
         if (gxy + gap2(p.z(), z) >= best) continue;
-        const auto it = voxels_.find({x, y, z});
-        if (it != voxels_.end()) scan(it->second);
+        if (const Voxel* v = find({x, y, z})) scan(*v);
       }
     }
   }
@@ -181,18 +208,18 @@ void Target3D::cellsAround(const Eigen::Vector3d& p, std::vector<const NdtCell*>
   static const int kOffsets[7][3] = {{0, 0, 0}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   const VoxelKey k = keyOf(p);
   for (const auto& o : kOffsets) {
-    const auto it = voxels_.find({k.x + o[0], k.y + o[1], k.z + o[2]});
-    if (it != voxels_.end() && it->second.cell.valid) out.push_back(&it->second.cell);
+    const Voxel* v = find({k.x + o[0], k.y + o[1], k.z + o[2]});
+    if (v && v->cell.valid) out.push_back(&v->cell);
   }
 }
 
 void Target3D::removeFarFrom(const Eigen::Vector3d& c, double radius_m) {
   const double r2 = radius_m * radius_m;
-  for (auto it = voxels_.begin(); it != voxels_.end();) {
+  for (auto it = index_.begin(); it != index_.end();) {
     const Eigen::Vector3d centre = (Eigen::Vector3d(it->first.x, it->first.y, it->first.z) + Eigen::Vector3d::Constant(0.5)) * params_.voxel_m;
     if ((centre - c).squaredNorm() > r2) {
-      n_points_ -= it->second.points.size();
-      it = voxels_.erase(it);
+      erase(it->first, it->second);
+      it = index_.erase(it);
     } else {
       ++it;
     }
@@ -202,9 +229,9 @@ void Target3D::removeFarFrom(const Eigen::Vector3d& c, double radius_m) {
 void Target3D::shrinkTo(std::size_t max_points, const Eigen::Vector3d& c, int thin_to_points) {
   if (n_points_ <= max_points) return;
   std::vector<std::pair<double, VoxelKey>> byDist;
-  byDist.reserve(voxels_.size());
-  for (const auto& [k, v] : voxels_) {
-    (void)v;
+  byDist.reserve(index_.size());
+  for (const auto& [k, slot] : index_) {
+    (void)slot;
     byDist.emplace_back((Eigen::Vector3d(k.x + 0.5, k.y + 0.5, k.z + 0.5) * params_.voxel_m - c).squaredNorm(), k);
   }
   std::sort(byDist.begin(), byDist.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
@@ -213,7 +240,7 @@ void Target3D::shrinkTo(std::size_t max_points, const Eigen::Vector3d& c, int th
     const std::size_t keep = std::size_t(thin_to_points);
     for (const auto& e : byDist) {
       if (n_points_ <= max_points) return;
-      Voxel& v = voxels_.find(e.second)->second;
+      Voxel& v = pool_[slots_.find(e.second)];
       if (v.points.size() <= keep) continue;
       n_points_ -= v.points.size() - keep;
       v.points.resize(keep);
@@ -225,18 +252,18 @@ void Target3D::shrinkTo(std::size_t max_points, const Eigen::Vector3d& c, int th
   // 2. Drop the farthest voxels.
   for (const auto& e : byDist) {
     if (n_points_ <= max_points) break;
-    auto it = voxels_.find(e.second);
-    n_points_ -= it->second.points.size();
-    voxels_.erase(it);
+    const auto it = index_.find(e.second);
+    erase(it->first, it->second);
+    index_.erase(it);
   }
 }
 
 Eigen::Matrix3Xf Target3D::points() const {
   Eigen::Matrix3Xf out(3, Eigen::Index(n_points_));
   Eigen::Index i = 0;
-  for (const auto& [k, v] : voxels_) {
+  for (const auto& [k, slot] : index_) {
     (void)k;
-    for (const auto& p : v.points) out.col(i++) = p;
+    for (const auto& p : pool_[slot].points) out.col(i++) = p;
   }
   return out;
 }

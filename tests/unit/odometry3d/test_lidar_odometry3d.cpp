@@ -61,7 +61,9 @@ TEST(LidarOdometry3D, CorridorKeepsThePredictionAlongTheAxis) {
     // Flagged on most sweeps: a few voxels at the 30 m range cut give the x axis 11-15 supporting
     // pairs (threshold 10) now and then; the prior holds x either way.
     flagged += r.degenerate ? 1 : 0;
-    if (r.degenerate) EXPECT_GT(std::abs(r.degenerate_basis(0, 0)), 0.99) << k;
+    if (r.degenerate) {
+      EXPECT_GT(std::abs(r.degenerate_basis(0, 0)), 0.99) << k;
+    }
     EXPECT_NEAR(r.T_target_source.translation().x(), predicted.translation().x(), 0.02) << k;  // prior held
     EXPECT_NEAR(r.T_target_source.translation().y(), truth.translation().y(), 0.02) << k;      // scan corrected
   }
@@ -153,7 +155,9 @@ TEST(LidarOdometry3D, GuessSearchAfterTroubleRunsOnlyAfterADegenerateOrFailedSwe
     ASSERT_TRUE(r.converged) << k;
     const int hyp = odo.lastGuessSearch().hypotheses;
     searched += hyp > 0;
-    if (k > 0) EXPECT_EQ(hyp > 0, trouble) << k;  // searched exactly after a troubled sweep
+    if (k > 0) {
+      EXPECT_EQ(hyp > 0, trouble) << k;  // searched exactly after a troubled sweep
+    }
     trouble = !r.converged || r.degenerate || r.termination == termination::kMaxIterations;
   }
   EXPECT_LE(searched, 2);

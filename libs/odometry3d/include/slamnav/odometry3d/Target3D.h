@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "slamnav/config/Field.h"
+#include "slamnav/odometry3d/VoxelSlotTable.h"
 
 namespace slamnav::odometry3d {
 
@@ -50,10 +51,6 @@ struct Target3DParams {
   }
 };
 
-struct VoxelKey {
-  std::int32_t x = 0, y = 0, z = 0;
-  bool operator==(const VoxelKey& o) const { return x == o.x && y == o.y && z == o.z; }
-};
 struct VoxelKeyHash {
   std::size_t operator()(const VoxelKey& k) const {
     return (std::size_t(std::uint32_t(k.x)) * 73856093u) ^ (std::size_t(std::uint32_t(k.y)) * 19349669u) ^
@@ -96,7 +93,7 @@ class Target3D {
   void cellsAround(const Eigen::Vector3d& p, std::vector<const NdtCell*>& out) const;
 
   std::size_t size() const { return n_points_; }
-  std::size_t voxelCount() const { return voxels_.size(); }
+  std::size_t voxelCount() const { return index_.size(); }
   bool empty() const { return n_points_ == 0; }
   const Target3DParams& params() const { return params_; }
   /// All kept points (for writers and tests), voxel by voxel.
@@ -120,7 +117,17 @@ class Target3D {
   void computeNormal(const Eigen::Vector3f& p, Eigen::Vector3f& normal, std::uint8_t& ok) const;
 
   Target3DParams params_;
-  std::unordered_map<VoxelKey, Voxel, VoxelKeyHash> voxels_;
+  /// Voxel of key k, created empty when absent (a reference valid until the next creation).
+  Voxel& voxelAt(const VoxelKey& k);
+  const Voxel* find(const VoxelKey& k) const;
+  void erase(const VoxelKey& k, std::uint32_t slot);
+
+  // index_ gives the iteration order (eviction ties, points()); lookups (nearest() makes 1-27 per
+  // query) go through the flat slots_ table, one cache line instead of a node-chain walk.
+  std::unordered_map<VoxelKey, std::uint32_t, VoxelKeyHash> index_;
+  VoxelSlotTable slots_;
+  std::vector<Voxel> pool_;
+  std::vector<std::uint32_t> free_;  ///< pool_ slots of erased voxels
   std::size_t n_points_ = 0;
 };
 
