@@ -7,52 +7,21 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
-#include "slamnav/io/Vlp16Decoder.h"
+#include "CastSweeps.h"
 #include "slamnav/odometry3d/Deskew.h"
 #include "slamnav/odometry3d/LidarOdometry3D.h"
 #include "slamnav/odometry3d/Preprocess3D.h"
-#include "slamnav/sim3d/Scenario3D.h"
-#include "slamnav/sim3d/Trajectory.h"
-#include "slamnav/sim3d/World.h"
 
 using namespace slamnav;
 using namespace slamnav::sim3d;
 
 namespace {
 
-struct Sweeps {
-  std::vector<odometry3d::Cloud3> raw;  ///< base frame, per-point time, not deskewed
-  std::vector<Eigen::Isometry3d> T_world_base;
-};
-
-Sweeps simulate(std::size_t count) {
-  const Scenario3D s = loadScenario3D(std::string(SLAMNAV_SOURCE_DIR) + "/scenarios/3d-aggressive.ini");
-  const Trajectory traj(s.trajectory);
-  const World world = buildWorld(s.world, s.scenario.seed, traj.pathSamples(1.0));
-  const Vlp16Simulator lidar(s.lidar, s.scenario.seed * 4);
-  const Eigen::Isometry3d T_base_lidar = poseFromVector(s.lidar.pose_on_base);
-  std::vector<io::Vlp16Laser> calib;
-  for (const LaserCalib& l : vlp16Calibration()) calib.push_back({l.vertical_rad, 0, 0, 0, 0});
-  Sweeps out;
-  for (std::size_t n = 0; n < count; ++n) {
-    const Vlp16Sweep sw = lidar.sweep(n, world, traj, s.scenario.start_epoch_s);
-    const io::Vlp16Points pts =
-        io::decodeVlp16(sw.packets[0].data(), sw.packets.size(), calib, {s.lidar.min_range_m, s.lidar.max_range_m});
-    odometry3d::Cloud3 c;
-    c.xyz = pts.xyz;
-    c.time_s = pts.time_s;
-    c.ring = pts.ring;
-    c.stamp_s = sw.stamp_s;
-    out.raw.push_back(odometry3d::transformCloud(c, T_base_lidar));
-    out.T_world_base.push_back(traj.pose(sw.stamp_s));
-  }
-  return out;
-}
-
 /// RMS position error (odom = the first pose) of lidar-only odometry: deskew with the last
 /// estimated motion to the sweep's middle, constant-velocity prediction (as bench_odometry3d).
-double rmsError(const Sweeps& sim, const odometry3d::LidarOdometry3DParams& p, int& failed) {
+double rmsError(const test::CastSweeps& sim, const odometry3d::LidarOdometry3DParams& p, int& failed) {
   odometry3d::LidarOdometry3D odo(p);
   Eigen::Isometry3d prev = Eigen::Isometry3d::Identity(), delta = Eigen::Isometry3d::Identity();
   double dt = 0.1, last = NAN, se = 0;
@@ -78,7 +47,8 @@ double rmsError(const Sweeps& sim, const odometry3d::LidarOdometry3DParams& p, i
 }  // namespace
 
 TEST(AggressiveLidarOnly, GuessSearchAfterTroubleHoldsTheRampThatTheDefaultsLose) {
-  const Sweeps sim = simulate(70);  // 7 s: 2 s static, the 3 s ramp (pitch up to 3.1 deg), the first turn
+  const test::CastSweeps sim =
+      test::castScenarioSweeps(std::string(SLAMNAV_SOURCE_DIR) + "/scenarios/3d-aggressive.ini", 0, 70);  // 7 s: 2 s static, the 3 s ramp (pitch up to 3.1 deg), the first turn
   odometry3d::LidarOdometry3DParams defaults;
   odometry3d::LidarOdometry3DParams opt = defaults;
   opt.guess_search_when = "after_trouble";

@@ -9,13 +9,10 @@
 #include <cmath>
 #include <sstream>
 
-#include "slamnav/io/Vlp16Decoder.h"
+#include "CastSweeps.h"
 #include "slamnav/odometry3d/Deskew.h"
 #include "slamnav/odometry3d/LidarOdometry3D.h"
 #include "slamnav/odometry3d/Preprocess3D.h"
-#include "slamnav/sim3d/Scenario3D.h"
-#include "slamnav/sim3d/Trajectory.h"
-#include "slamnav/sim3d/World.h"
 
 using namespace slamnav;
 using namespace slamnav::sim3d;
@@ -28,29 +25,16 @@ struct SimRun {
 };
 
 SimRun simulateSweeps(const std::string& scenario, std::size_t first, std::size_t count) {
-  const Scenario3D s = loadScenario3D(std::string(SLAMNAV_SOURCE_DIR) + "/scenarios/" + scenario);
-  const Trajectory traj(s.trajectory);
-  const World world = buildWorld(s.world, s.scenario.seed, traj.pathSamples(1.0));
-  const Vlp16Simulator lidar(s.lidar, s.scenario.seed * 4);
-  const Eigen::Isometry3d T_base_lidar = poseFromVector(s.lidar.pose_on_base);
-  std::vector<io::Vlp16Laser> calib;
-  for (const LaserCalib& l : vlp16Calibration()) calib.push_back({l.vertical_rad, 0, 0, 0, 0});
+  const test::CastSweeps cast =
+      test::castScenarioSweeps(std::string(SLAMNAV_SOURCE_DIR) + "/scenarios/" + scenario, first, count);
   SimRun run;
-  for (std::size_t n = first; n < first + count; ++n) {
-    const Vlp16Sweep sw = lidar.sweep(n, world, traj, s.scenario.start_epoch_s);
-    const io::Vlp16Points pts =
-        io::decodeVlp16(sw.packets[0].data(), sw.packets.size(), calib, {s.lidar.min_range_m, s.lidar.max_range_m});
-    odometry3d::Cloud3 c;
-    c.xyz = pts.xyz;
-    c.time_s = pts.time_s;
-    c.ring = pts.ring;
-    c.stamp_s = sw.stamp_s;
-    c = odometry3d::transformCloud(c, T_base_lidar);
-    const Eigen::Isometry3d T0 = traj.pose(sw.stamp_s);
+  for (std::size_t k = 0; k < cast.raw.size(); ++k) {
+    const double stamp = cast.raw[k].stamp_s;
+    const Eigen::Isometry3d& T0 = cast.T_world_base[k];
     std::vector<double> t;
     std::vector<Eigen::Isometry3d> T;
-    for (int k = -1; k <= 22; ++k) t.push_back(0.005 * k), T.push_back(T0.inverse() * traj.pose(sw.stamp_s + 0.005 * k));
-    run.clouds.push_back(odometry3d::preprocess(odometry3d::deskew(c, odometry3d::SweepMotion::fromSamples(t, T)), {}));
+    for (int i = -1; i <= 22; ++i) t.push_back(0.005 * i), T.push_back(T0.inverse() * cast.traj.pose(stamp + 0.005 * i));
+    run.clouds.push_back(odometry3d::preprocess(odometry3d::deskew(cast.raw[k], odometry3d::SweepMotion::fromSamples(t, T)), {}));
     run.T_world_base.push_back(T0);
   }
   return run;

@@ -9,7 +9,7 @@
 
 #include <algorithm>
 
-#include "slamnav/io/Vlp16Decoder.h"
+#include "CastSweeps.h"
 #include "slamnav/odometry3d/Deskew.h"
 #include "slamnav/sim3d/Vlp16.h"
 
@@ -60,15 +60,7 @@ struct Fixture {
     const Vlp16Simulator lidar(lp, 7);
     const Vlp16Sweep sw = lidar.sweep(15, room(), traj, 1700000000.0);  // in the turn
     stamp = sw.stamp_s;
-    std::vector<io::Vlp16Laser> calib;
-    for (const LaserCalib& l : vlp16Calibration()) calib.push_back({l.vertical_rad, 0, 0, 0, 0});
-    const io::Vlp16Points pts = io::decodeVlp16(sw.packets[0].data(), sw.packets.size(), calib, {1.0, 100.0});
-    odometry3d::Cloud3 c;
-    c.xyz = pts.xyz;
-    c.time_s = pts.time_s;
-    c.ring = pts.ring;
-    c.stamp_s = stamp;
-    cloud = odometry3d::transformCloud(c, T_base_lidar);
+    cloud = test::decodeToBase(sw, T_base_lidar, 1.0, 100.0);
   }
   Eigen::Isometry3d T_ref_base(double t) const { return traj.pose(stamp).inverse() * traj.pose(stamp + t); }
   /// Surface distances of a base-frame cloud placed at the stamp's true pose.
