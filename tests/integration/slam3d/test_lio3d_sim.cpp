@@ -74,6 +74,21 @@ class Lio3DSim : public ::testing::Test {
   static std::string dir_, log_;
 };
 std::string Lio3DSim::dir_, Lio3DSim::log_;
+
+// Both corridor tests read one simulated short corridor.
+class Lio3DCorridor : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = tmp() + "/lio3d_corridor";
+    fs::create_directories(dir_);
+    log_ = dir_ + "/corridor.rawlog";
+    ASSERT_EQ(run("simulate --scenario " + std::string(SLAMNAV_SOURCE_DIR) +
+                  "/tests/integration/slam3d/short-corridor.ini --out " + log_),
+              0);
+  }
+  static std::string dir_, log_;
+};
+std::string Lio3DCorridor::dir_, Lio3DCorridor::log_;
 }  // namespace
 
 TEST_F(Lio3DSim, MapsAShortRunWithinTheGroundTruthBound) {
@@ -121,13 +136,9 @@ TEST_F(Lio3DSim, TruncatedLogKeepsWhatWasRead) {
 // wheel / IMU factors carry it. Without that the estimate either stays put (the registration
 // sticks to the map: 0 m of 24) or runs away along the axis (IMU only: the full corridor's
 // 366 m ATE): both fail the bounds below.
-TEST(Lio3DCorridor, StaysWithinABoundAlongTheAxis) {
-  const std::string dir = tmp() + "/lio3d_corridor";
-  fs::create_directories(dir);
-  const std::string log = dir + "/corridor.rawlog";
-  ASSERT_EQ(run("simulate --scenario " + std::string(SLAMNAV_SOURCE_DIR) +
-                "/tests/integration/slam3d/short-corridor.ini --out " + log),
-            0);
+TEST_F(Lio3DCorridor, StaysWithinABoundAlongTheAxis) {
+  const std::string& dir = dir_;
+  const std::string& log = log_;
   const std::string out = dir + "/map";
   ASSERT_EQ(run("map --config " + std::string(SLAMNAV_SOURCE_DIR) + "/ini/lio-3d.ini --input " + log + " --out " + out), 0);
   const eval::Trajectory est = eval::readTum(out + "/trajectory.tum");
@@ -156,13 +167,9 @@ TEST(Lio3DCorridor, StaysWithinABoundAlongTheAxis) {
 // registration still saw motion (the static start: at rest). Before the IMU velocity filter the
 // translation along the axis was the front end's constant velocity of its own kept poses:
 // [lio3d] imu_translation = false here gives a travel error of metres (see the printout).
-TEST(Lio3DCorridor, ImuAloneCarriesTheAxis) {
-  const std::string dir = tmp() + "/lio3d_corridor_imu";
-  fs::create_directories(dir);
-  const std::string log = dir + "/corridor.rawlog";
-  ASSERT_EQ(run("simulate --scenario " + std::string(SLAMNAV_SOURCE_DIR) +
-                "/tests/integration/slam3d/short-corridor.ini --out " + log),
-            0);
+TEST_F(Lio3DCorridor, ImuAloneCarriesTheAxis) {
+  const std::string& dir = dir_;
+  const std::string& log = log_;
   const eval::Trajectory gt = eval::readTum(log + ".gt.tum");
   const double gt_x = gt[gt.size() - 1].t_world_body.x() - gt[0].t_world_body.x();
   auto travelError = [&](const std::string& name, bool imu_translation) {
