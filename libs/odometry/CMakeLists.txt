@@ -6,5 +6,6 @@ slamnav_add_library(odometry
     src/GaussNewton.cpp src/IcpMatcher.cpp src/NdtMatcher.cpp src/HybridMatcher.cpp
     src/ScanMatcherFactory.cpp src/KeyframeSelector.cpp src/AdaptiveThreshold.cpp
     src/LocalMap.cpp src/LidarOdometry.cpp src/Localizability2D.cpp src/LikelihoodGrid.cpp src/CorrelativeMatcher.cpp
+    src/FineStageMatcher.cpp
   PUBLIC_DEPS slamnav::common slamnav::config Eigen3::Eigen
   PRIVATE_DEPS mrpt::obs)

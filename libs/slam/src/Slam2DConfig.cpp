@@ -7,7 +7,12 @@ namespace slamnav::slam {
 Slam2DConfig loadSlam2DConfig(config::Loader& loader) {
   Slam2DConfig c;
   c.preprocess = loader.load<odometry::PreprocessParams>("preprocess");
-  c.matcher = loader.load<odometry::MatcherParams>("matcher");
+  // Coarse-to-fine pairing in the odometry (FineStageMatcher.h): CARMEN Seattle
+  // 0.119 -> 0.038 m ATE; a no-op on the other bench logs (their adaptive pairing
+  // distance stays at or below 0.3 m).
+  odometry::MatcherParams matcher_defaults;
+  matcher_defaults.fine_correspondence_m = 0.3;
+  c.matcher = loader.load<odometry::MatcherParams>("matcher", matcher_defaults);
   c.odometry = loader.load<odometry::OdometryParams>("odometry");
   c.keyframes = loader.load<odometry::KeyframeParams>("keyframes");
   c.loop_candidates = loader.load<LoopCandidateParams>("loop_candidates");

@@ -43,6 +43,10 @@ struct MatcherParams {
   double degeneracy_min_support = 0;
   double degeneracy_alignment = 0.3;
   double min_residual_sigma_m = 0.01;   ///< floor of the residual std used to scale the information
+  /// > 0: coarse-to-fine pairing (FineStageMatcher.h): a match that converged with a
+  /// larger pairing distance runs again from its result with pairs within this; the
+  /// fine result is kept when it passes the gates. 0 = off.
+  double fine_correspondence_m = 0;
 
   template <class V>
   void visit(V& v) {
@@ -69,6 +73,9 @@ struct MatcherParams {
     v.field("degeneracy_alignment", degeneracy_alignment, "|n . axis| (or normalised moment) of a supporting pair",
             config::between(0, 1));
     v.field("min_residual_sigma_m", min_residual_sigma_m, "residual std floor", config::positive());
+    v.field("fine_correspondence_m", fine_correspondence_m,
+            "> 0: a match converged with a larger pairing distance runs again from its result with pairs within this (0 = off)",
+            config::nonNegative());
   }
   void validate() const {}
 };
