@@ -7,9 +7,9 @@ namespace slamnav::slam {
 Slam2DConfig loadSlam2DConfig(config::Loader& loader) {
   Slam2DConfig c;
   c.preprocess = loader.load<odometry::PreprocessParams>("preprocess");
-  // Coarse-to-fine pairing in the odometry (FineStageMatcher.h): CARMEN Seattle
-  // 0.119 -> 0.038 m ATE; a no-op on the other bench logs (their adaptive pairing
-  // distance stays at or below 0.3 m).
+  // Coarse-to-fine pairing in the odometry (FineStageMatcher.h), measured on the six
+  // ground-truth logs (docs/benchmarks.md): CARMEN Seattle 0.119 -> 0.038 m ATE,
+  // radish/aces 0.150 -> 0.127, four others better, freiburg-101 0.062 -> 0.068.
   odometry::MatcherParams matcher_defaults;
   matcher_defaults.fine_correspondence_m = 0.3;
   c.matcher = loader.load<odometry::MatcherParams>("matcher", matcher_defaults);
