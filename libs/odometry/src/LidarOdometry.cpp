@@ -12,6 +12,9 @@ KeyframeParams mapUpdateRule(const OdometryParams& p) {
   k.min_angle_deg = p.map_update_angle_deg;
   return k;
 }
+// Wheel motion below these since the last registered scan: the robot stands still.
+constexpr double kStandingM = 1e-3;
+constexpr double kStandingRad = 1e-3;
 // Beyond the reach of a point: the likelihood field's 3 sigma plus a cell.
 constexpr double kRecoveryMarginM = 0.5;
 // A cropped recovery grid is reused while the prior stays this close to where it was built ...
@@ -49,10 +52,14 @@ LidarOdometry::Prediction LidarOdometry::predict(double stamp_s,
                                                  const std::optional<common::Pose2>& wheel_T_prev_curr) const {
   if (!last_stamp_s_) return {T_odom_base_, PredictionSource::None};
   if (wheel_T_prev_curr && params_.use_wheel_prior) return {T_odom_base_ * *wheel_T_prev_curr, PredictionSource::Wheel};
-  // Constant velocity: repeat the last motion, rescaled to this frame's interval.
-  const double dt = stamp_s - *last_stamp_s_;
+  return {constantVelocity(stamp_s), PredictionSource::ConstantVelocity};
+}
+
+common::Pose2 LidarOdometry::constantVelocity(double stamp_s) const {
+  // Repeat the last motion, rescaled to this frame's interval.
+  const double dt = last_stamp_s_ ? stamp_s - *last_stamp_s_ : 0.0;
   const double s = (last_dt_s_ > 0 && dt > 0) ? std::min(dt / last_dt_s_, 3.0) : 1.0;
-  return {T_odom_base_ * scaled(last_delta_, s), PredictionSource::ConstantVelocity};
+  return T_odom_base_ * scaled(last_delta_, s);
 }
 
 void LidarOdometry::advance(const common::Pose2& T_new, double stamp_s) {
@@ -95,9 +102,38 @@ MatchResult LidarOdometry::registerScan(const Points2& points_base, const common
   return retry;
 }
 
+LidarOdometry::Gate LidarOdometry::gate(double stamp_s, const std::optional<common::Pose2>& wheel_T_prev_curr) const {
+  if (params_.gate_distance_m <= 0 || !wheel_T_prev_curr || !params_.use_wheel_prior || !last_stamp_s_ ||
+      local_map_.target() == nullptr)
+    return Gate::Register;
+  const common::Pose2 m = wheel_since_registered_ * *wheel_T_prev_curr;
+  if (!previous_increment_small_ || !isSmall(m) || stamp_s - registered_stamp_s_ >= params_.gate_max_interval_s)
+    return Gate::Register;
+  return std::hypot(m.x, m.y) < kStandingM && std::abs(m.yaw) < kStandingRad ? Gate::Standing : Gate::Gated;
+}
+
+bool LidarOdometry::isSmall(const common::Pose2& wheel_motion) const {
+  return std::hypot(wheel_motion.x, wheel_motion.y) < params_.gate_distance_m &&
+         std::abs(wheel_motion.yaw) < params_.gate_angle_deg * M_PI / 180.0;
+}
+
 OdometryResult LidarOdometry::registerFrame(const Points2& points_base, double stamp_s,
                                             const std::optional<common::Pose2>& wheel_T_prev_curr) {
   OdometryResult out;
+  const Gate g = gate(stamp_s, wheel_T_prev_curr);
+  previous_increment_small_ = wheel_T_prev_curr && isSmall(*wheel_T_prev_curr);
+  if (g != Gate::Register) {
+    // Gated: the wheel increment is the pose change; nothing is matched or inserted.
+    wheel_since_registered_ = wheel_since_registered_ * *wheel_T_prev_curr;
+    out.T_odom_base = out.T_odom_base_predicted = T_odom_base_ * *wheel_T_prev_curr;
+    out.prediction = PredictionSource::Wheel;
+    out.gated = true;
+    out.standing = g == Gate::Standing;
+    advance(out.T_odom_base, stamp_s);
+    return out;
+  }
+  wheel_since_registered_ = common::Pose2();
+  registered_stamp_s_ = stamp_s;
   // 1. Prior: wheel increment, else constant velocity.
   const Prediction pred = predict(stamp_s, wheel_T_prev_curr);
   out.T_odom_base_predicted = pred.T_odom_base;
@@ -107,6 +143,17 @@ OdometryResult LidarOdometry::registerFrame(const Points2& points_base, double s
   out.pairing_distance_m = threshold_.pairingDistance();
   if (local_map_.target() != nullptr) {
     out.match = registerScan(points_base, pred.T_odom_base, out.pairing_distance_m, out.recovered);
+    // A wheel prior that turns differently from the motion so far (a missed
+    // odometry update in a fast turn) may start outside the basin: also match
+    // from the constant-velocity prior and keep the clearly better result.
+    if (pred.source == PredictionSource::Wheel && params_.prior_check_deg > 0) {
+      const common::Pose2 cv = constantVelocity(stamp_s);
+      if (std::abs(common::between(pred.T_odom_base, cv).yaw) > params_.prior_check_deg * M_PI / 180.0) {
+        bool recovered = false;
+        MatchResult alt = registerScan(points_base, cv, out.pairing_distance_m, recovered);
+        if (better(alt, out.match)) out.match = alt, out.recovered = recovered, out.from_velocity_prior = true;
+      }
+    }
     out.registered = out.match.success();
     if (out.registered) out.T_odom_base = out.match.T_target_source;
   }

@@ -15,7 +15,7 @@ RefinementStats refineScanPoses(std::vector<Pose2>& T_map_scan, const std::vecto
   RefinementStats stats;
   for (std::size_t i = 0; i < T_map_scan.size(); ++i) {
     if (i < is_keyframe.size() && is_keyframe[i]) {
-      ++stats.keyframes;
+      ++(is_keyframe[i] == 2 ? stats.skipped : stats.keyframes);
       continue;
     }
     // The nearest keyframe on the stride: within stride/2 of the scan's own, whose

@@ -30,15 +30,22 @@ Slam2D::Slam2D(const Slam2DConfig& config)
 
 ScanOutcome Slam2D::addScan(const odometry::PolarScan& scan, const std::optional<Pose2>& wheel) {
   ScanOutcome out;
-  // 1. Preprocess: valid beams, range limits, laser pose, decimation.
-  const Points2 points = odometry::preprocessScan(scan, config_.preprocess);
-  // 2. Odometry: scan-to-local-map, the wheel increment as prior.
   std::optional<Pose2> increment;
   if (wheel && last_wheel_) increment = common::between(*last_wheel_, *wheel);
   if (wheel) last_wheel_ = wheel;
+  // 1. Preprocess: valid beams, range limits, laser pose, decimation (not for a
+  //    scan the odometry gates, unless the final refinement matches it).
+  const auto gate = odometry_.gate(scan.stamp_s, increment);
+  using Gate = odometry::LidarOdometry::Gate;
+  const bool need_points = gate == Gate::Register || (gate == Gate::Gated && config_.refinement.enabled);
+  const Points2 points = need_points ? odometry::preprocessScan(scan, config_.preprocess) : Points2{};
+  // 2. Odometry: scan-to-local-map, the wheel increment as prior.
   const odometry::OdometryResult odo = odometry_.registerFrame(points, scan.stamp_s, increment);
   out.registered = odo.registered;
-  if (!odo.registered) ++stats_.registration_failures;
+  if (odo.gated)
+    ++stats_.scans_gated;
+  else if (!odo.registered)
+    ++stats_.registration_failures;
   // 3. Keyframe decision (speed-adaptive distance needs the speed).
   double speed = 0;
   if (last_pose_) {
@@ -49,12 +56,15 @@ ScanOutcome Slam2D::addScan(const odometry::PolarScan& scan, const std::optional
   }
   last_pose_ = odo.T_odom_base;
   last_stamp_s_ = scan.stamp_s;
-  out.keyframe = keyframe_selector_.update(odo.T_odom_base, scan.stamp_s, speed) != odometry::KeyframeReason::None;
+  // A gated scan never becomes a keyframe: the next registered one does.
+  out.keyframe = !odo.gated &&
+                 keyframe_selector_.update(odo.T_odom_base, scan.stamp_s, speed) != odometry::KeyframeReason::None;
   assembler_.addScan(scan.stamp_s, odo.T_odom_base, out.keyframe);
   {
     ScanRecord rec;
     rec.stamp_s = scan.stamp_s;
     rec.registered = odo.registered, rec.keyframe = out.keyframe, rec.recovered = odo.recovered;
+    rec.gated = odo.gated, rec.standing = odo.standing;
     rec.degenerate_dims = odo.match.degenerate_dims;
     rec.overlap = odo.match.overlap, rec.fitness_m = odo.match.fitness_m;
     rec.localizability = odo.match.localizability;
@@ -73,7 +83,11 @@ ScanOutcome Slam2D::addScan(const odometry::PolarScan& scan, const std::optional
   if (config_.refinement.enabled) {
     scan_points_.push_back(out.keyframe ? Points2{} : points);  // a keyframe's points are in kf_points_
     scan_keyframe_.push_back(graph_.size() > 0 ? graph_.size() - 1 : 0);
-    scan_is_keyframe_.push_back(out.keyframe ? 1 : 0);
+    // A standing scan follows the last registered one; a gated moving one is refined.
+    scan_is_keyframe_.push_back(out.keyframe ? 1 : (odo.standing ? 2 : 0));
+    const std::size_t i = scan_reference_.size();
+    scan_reference_.push_back(odo.standing && i > 0 ? scan_reference_[i - 1] : i);
+    scan_odom_.push_back(odo.T_odom_base);
   }
   ++stats_.scans;
   return out;
@@ -209,6 +223,10 @@ void Slam2D::finish() {
     for (const auto& p : refined_) poses.push_back(p.pose);
     const RefinementStats r = refineScanPoses(poses, scan_points_, scan_keyframe_, scan_is_keyframe_, kf_points_, graph_.poses(),
                                               submaps_, *refine_matcher_, config_.refinement);
+    // A standing scan keeps its front-end offset from the registered scan before it.
+    for (std::size_t i = 0; i < poses.size(); ++i)
+      if (scan_is_keyframe_[i] == 2 && scan_reference_[i] != i)
+        poses[i] = poses[scan_reference_[i]] * common::between(scan_odom_[scan_reference_[i]], scan_odom_[i]);
     for (std::size_t i = 0; i < poses.size(); ++i) refined_[i].pose = poses[i];
     stats_.scans_refined = r.refined;
   }

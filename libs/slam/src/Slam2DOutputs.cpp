@@ -37,14 +37,14 @@ std::string formatLoopClosures(const std::vector<LoopRecord>& loops) {
 std::string formatScanRecords(const std::vector<ScanRecord>& scans) {
   std::ostringstream o;
   o << "stamp,keyframe,registered,recovered,degenerate_dims,overlap,fitness_m,support_weak,support_strong,"
-       "support_rot,weak_axis_x,weak_axis_y,x,y,yaw,wheel_dx,wheel_dy,wheel_dyaw\n";
+       "support_rot,weak_axis_x,weak_axis_y,x,y,yaw,wheel_dx,wheel_dy,wheel_dyaw,gated\n";
   char buf[512];
   for (const auto& r : scans) {
-    std::snprintf(buf, sizeof buf, "%.6f,%d,%d,%d,%d,%.3f,%.4f,%.0f,%.0f,%.0f,%.3f,%.3f,%.4f,%.4f,%.5f,%.4f,%.4f,%.5f\n",
+    std::snprintf(buf, sizeof buf, "%.6f,%d,%d,%d,%d,%.3f,%.4f,%.0f,%.0f,%.0f,%.3f,%.3f,%.4f,%.4f,%.5f,%.4f,%.4f,%.5f,%d\n",
                   r.stamp_s, r.keyframe, r.registered, r.recovered, r.degenerate_dims, r.overlap, r.fitness_m,
                   r.localizability(0), r.localizability(1), r.localizability(2), r.weak_axis_odom.x(),
                   r.weak_axis_odom.y(), r.T_odom_base.x, r.T_odom_base.y, r.T_odom_base.yaw, r.wheel_increment.x,
-                  r.wheel_increment.y, r.wheel_increment.yaw);
+                  r.wheel_increment.y, r.wheel_increment.yaw, r.standing ? 2 : (r.gated ? 1 : 0));
     o << buf;
   }
   return o.str();

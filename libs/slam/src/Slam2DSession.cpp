@@ -45,6 +45,7 @@ common::Json Slam2DSession::report(const RunInfo& info) const {
   j["scans"] = s.scans;
   j["keyframes"] = s.keyframes;
   j["registration_failures"] = s.registration_failures;
+  j["scans_gated"] = s.scans_gated;
   j["loop_candidates"] = s.loop_candidates;
   j["loops_accepted"] = s.loops_accepted;
   j["loops_rejected"] = s.loops_rejected;

@@ -45,6 +45,19 @@ struct OdometryParams {
   double recovery_overlap = 0.6;
   double recovery_linear_window_m = 0.5;
   double recovery_angular_window_deg = 20.0;
+  /// A wheel prior whose yaw differs from the constant-velocity prior's by more
+  /// than this is checked: the scan is matched from both, the clearly better
+  /// match is kept (0 = wheel prior only).
+  double prior_check_deg = 0.0;
+  /// Motion gating (gmapping's linearUpdate / Cartographer's motion filter, per
+  /// scan): while the wheel motion accumulated since the last registered scan
+  /// stays below gate_distance_m and gate_angle_deg and less than
+  /// gate_max_interval_s has passed, a scan is not matched: its pose is the last
+  /// registered pose composed with that wheel motion (no map insertion, no
+  /// keyframe). Needs wheel increments (and use_wheel_prior); 0 = off.
+  double gate_distance_m = 0.0;
+  double gate_angle_deg = 0.0;
+  double gate_max_interval_s = 1.0;
 
   template <class V>
   void visit(V& v) {
@@ -65,6 +78,17 @@ struct OdometryParams {
     v.field("recovery_linear_window_m", recovery_linear_window_m, "recovery search +- x/y", config::positive());
     v.field("recovery_angular_window_deg", recovery_angular_window_deg, "recovery search +- yaw",
             config::positive());
+    v.field("prior_check_deg", prior_check_deg,
+            "wheel and constant-velocity priors differing by more yaw than this: match from both, keep the better "
+            "(0 = wheel only)",
+            config::nonNegative());
+    v.field("gate_distance_m", gate_distance_m,
+            "motion gating: a scan whose wheel motion since the last registered scan is below this (and "
+            "gate_angle_deg) is not matched, it takes the wheel pose (0 = off)",
+            config::nonNegative());
+    v.field("gate_angle_deg", gate_angle_deg, "... and below this turn", config::nonNegative());
+    v.field("gate_max_interval_s", gate_max_interval_s, "... unless this long has passed since the last registered scan",
+            config::nonNegative());
   }
   void validate() const {
     if (max_threshold_m < min_threshold_m) throw config::InvalidParam("max_threshold_m", "must be >= min_threshold_m");
@@ -81,6 +105,9 @@ struct OdometryResult {
   bool registered = false;  ///< the matcher succeeded and its pose was used
   bool map_updated = false;
   bool recovered = false;  ///< the correlative retry gave the pose
+  bool gated = false;      ///< not matched, pose from the wheel ([odometry] gate_*)
+  bool standing = false;   ///< gated, and the wheels have not moved since the last registered scan
+  bool from_velocity_prior = false;  ///< the constant-velocity prior matched better than the wheel's
   double pairing_distance_m = 0.0;
 };
 
@@ -92,6 +119,11 @@ class LidarOdometry {
   /// is the wheel-odometry increment since the previous scan, when available.
   OdometryResult registerFrame(const Points2& points_base, double stamp_s,
                                const std::optional<common::Pose2>& wheel_T_prev_curr = std::nullopt);
+  /// What registerFrame will do with this scan: register it, or gate it (its
+  /// points are then not used, the caller may pass none); `Standing` = gated and
+  /// the wheels have not moved since the last registered scan (< 1 mm, < 0.06 deg).
+  enum class Gate { Register, Gated, Standing };
+  Gate gate(double stamp_s, const std::optional<common::Pose2>& wheel_T_prev_curr) const;
 
   const common::Pose2& pose() const { return T_odom_base_; }
   const LocalMap& localMap() const { return local_map_; }
@@ -102,6 +134,7 @@ class LidarOdometry {
     PredictionSource source;
   };
   Prediction predict(double stamp_s, const std::optional<common::Pose2>& wheel_T_prev_curr) const;
+  common::Pose2 constantVelocity(double stamp_s) const;
   void advance(const common::Pose2& T_new, double stamp_s);
   MatchResult registerScan(const Points2& points_base, const common::Pose2& prior, double pairing_m,
                            bool& recovered) const;
@@ -120,6 +153,10 @@ class LidarOdometry {
   common::Pose2 last_delta_;  ///< previous frame-to-frame motion (constant-velocity model)
   double last_dt_s_ = 0.0;
   std::optional<double> last_stamp_s_;
+  bool isSmall(const common::Pose2& wheel_motion) const;  ///< below gate_distance_m and gate_angle_deg
+  common::Pose2 wheel_since_registered_;  ///< wheel motion since the last registered (not gated) scan
+  bool previous_increment_small_ = false;  ///< the previous scan's wheel increment was below the gate
+  double registered_stamp_s_ = 0.0;
 };
 
 }  // namespace slamnav::odometry

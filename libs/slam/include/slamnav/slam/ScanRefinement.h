@@ -56,10 +56,12 @@ struct RefinementParams {
 
 struct RefinementStats {
   std::size_t refined = 0, kept = 0, keyframes = 0;
+  std::size_t skipped = 0;  ///< is_keyframe[i] == 2 (stationary scans, placed by the caller)
 };
 
 /// `T_map_scan[i]` (interpolated) refined in place; `scan_keyframe[i]` is the keyframe
-/// whose submap scan i is matched against; scans with `is_keyframe[i]` are left as they are.
+/// whose submap scan i is matched against; scans with `is_keyframe[i]` are left as they are
+/// (1: keyframes, 2: scans the caller places itself, e.g. stationary ones).
 RefinementStats refineScanPoses(std::vector<common::Pose2>& T_map_scan, const std::vector<odometry::Points2>& scan_points,
                                 const std::vector<std::size_t>& scan_keyframe, const std::vector<char>& is_keyframe,
                                 const std::vector<odometry::Points2>& keyframe_points,

@@ -30,6 +30,8 @@ struct LoopRecord {
 struct ScanRecord {
   double stamp_s = 0;
   bool registered = false, keyframe = false, recovered = false;
+  bool gated = false;     ///< not matched, wheel pose ([odometry] gate_*)
+  bool standing = false;  ///< gated with no wheel motion since the last registered scan: follows it
   int degenerate_dims = 0;
   double overlap = 0, fitness_m = 0;
   Eigen::Vector3d localizability = Eigen::Vector3d::Zero();  ///< weak axis, strong axis, rotation
@@ -45,6 +47,7 @@ struct ScanOutcome {
 
 struct Slam2DStats {
   std::size_t scans = 0, keyframes = 0, registration_failures = 0;
+  std::size_t scans_gated = 0;  ///< scans not matched ([odometry] gate_*)
   std::size_t loop_candidates = 0, loops_accepted = 0, loops_rejected = 0, optimizations = 0;
   std::size_t loops_removed = 0;  ///< accepted, then removed by the graph consistency check (counted as rejected)
   std::size_t scans_refined = 0;
@@ -95,7 +98,9 @@ class Slam2D {
   std::vector<ScanRecord> scan_records_;
   std::vector<odometry::Points2> scan_points_;  ///< every scan, for the final refinement
   std::vector<std::size_t> scan_keyframe_;      ///< keyframe whose submap refines each scan
-  std::vector<char> scan_is_keyframe_;          ///< keyframe scans keep their graph pose
+  std::vector<char> scan_is_keyframe_;          ///< keyframe scans keep their graph pose (2: standing, follows its reference)
+  std::vector<std::size_t> scan_reference_;     ///< standing scans: the last registered scan before them (else itself)
+  std::vector<common::Pose2> scan_odom_;        ///< front-end pose of every scan
   std::vector<StampedPose2> refined_;           ///< set by finish() when refinement is on
   std::optional<common::Pose2> last_wheel_, last_pose_;
   double last_stamp_s_ = 0, path_m_ = 0;

@@ -27,7 +27,9 @@ Slam2DOutputFiles writeSlam2DOutputs(const std::string& dir, const Slam2D& slam,
 
 /// loop_closures.csv text: every candidate with its scores and decision.
 std::string formatLoopClosures(const std::vector<LoopRecord>& loops);
-/// odometry.csv: per scan, registration, degeneracy and localizability support, pose, wheel increment.
+/// odometry.csv: per scan, registration, degeneracy and localizability support, pose, wheel increment,
+/// gated (0: matched, 1: gated by [odometry] gate_*, refined at the end, 2: gated standing, follows the
+/// last registered scan).
 std::string formatScanRecords(const std::vector<ScanRecord>& scans);
 
 }  // namespace slamnav::slam
