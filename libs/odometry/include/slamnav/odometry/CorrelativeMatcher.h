@@ -58,6 +58,7 @@ class CorrelativeMatcher {
   /// Grid of `target`, search, then ICP from the best pose.
   WideMatchResult match(const Points2& source, const MatchTarget& target, const common::Pose2& guess) const;
   LikelihoodGrid gridFor(const Points2& target_points) const;
+  const WideSearchParams& params() const { return params_; }
 
  private:
   WideSearchParams params_;

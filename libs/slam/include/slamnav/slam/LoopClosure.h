@@ -29,6 +29,11 @@ struct LoopClosureParams {
   double max_correction_per_m_deg = 0.5;
   bool wide_search = true;                ///< branch-and-bound search ([loop_search]) when ICP from the estimate fails
   double wide_search_min_sigma_m = 0.25;  ///< ... and the pose is this uncertain (else ICP's basin covers it)
+  /// > 0: the wide search's linear window grows to this many sqrt(trace) of the current
+  /// position covariance (never below [loop_search] linear_window_m, at most
+  /// wide_search_max_window_m): after a long excursion the drift can exceed the fixed window.
+  double wide_search_sigma_windows = 0.0;
+  double wide_search_max_window_m = 6.0;
   double max_correspondence_m = 0.6;
   /// A match degenerate along some direction (a corridor's axis): reject it, or
   /// accept it for the observable directions only (its information along the
@@ -93,6 +98,10 @@ void slamnav::slam::LoopClosureParams::visit(V& v) {
   v.field("wide_search", wide_search, "branch-and-bound search ([loop_search]) when ICP from the estimate fails");
   v.field("wide_search_min_sigma_m", wide_search_min_sigma_m,
           "... and sqrt(trace of the position covariance) is at least this", config::nonNegative());
+  v.field("wide_search_sigma_windows", wide_search_sigma_windows,
+          "> 0: the wide search's linear window grows to this many sqrt(trace of the position covariance) (0 = fixed window)",
+          config::nonNegative());
+  v.field("wide_search_max_window_m", wide_search_max_window_m, "... up to this", config::positive());
   v.field("max_correspondence_m", max_correspondence_m, "pairing distance of the verification match",
           config::positive());
   v.field("degenerate_matches", degenerate_matches,
