@@ -32,7 +32,7 @@ struct LoopClosureParams {
   /// > 0: the wide search's linear window grows to this many sqrt(trace) of the current
   /// position covariance (never below [loop_search] linear_window_m, at most
   /// wide_search_max_window_m): after a long excursion the drift can exceed the fixed window.
-  double wide_search_sigma_windows = 0.0;
+  double wide_search_sigma_windows = 1.0;
   double wide_search_max_window_m = 6.0;
   double max_correspondence_m = 0.6;
   /// A match degenerate along some direction (a corridor's axis): reject it, or
