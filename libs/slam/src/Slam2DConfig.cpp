@@ -13,7 +13,14 @@ Slam2DConfig loadSlam2DConfig(config::Loader& loader) {
   odometry::MatcherParams matcher_defaults;
   matcher_defaults.fine_correspondence_m = 0.3;
   c.matcher = loader.load<odometry::MatcherParams>("matcher", matcher_defaults);
-  c.odometry = loader.load<odometry::OdometryParams>("odometry");
+  // Local-map insertion every 0.6 m instead of 0.2: each insertion fixes the new
+  // scan's along-track error into the map, and in ACES' featureless corridor
+  // that error is biased short (northbound traversal, front end: 15.99 m at 0.2,
+  // 16.46 at 0.6, ground truth 16.77). Measured on the six ground-truth logs
+  // (docs/benchmarks.md): radish/aces 0.127 -> 0.105 m, none worse by > 0.001.
+  odometry::OdometryParams odometry_defaults;
+  odometry_defaults.map_update_distance_m = 0.6;
+  c.odometry = loader.load<odometry::OdometryParams>("odometry", odometry_defaults);
   c.keyframes = loader.load<odometry::KeyframeParams>("keyframes");
   c.loop_candidates = loader.load<LoopCandidateParams>("loop_candidates");
   c.loop_closure = loader.load<LoopClosureParams>("loop_closure");

@@ -108,9 +108,10 @@ TEST(MotionGating, StandingScansOfRealLogAreGatedAndEveryScanKeepsItsPose) {
     ++checked;
   }
   EXPECT_GT(checked, 450u);
-  // Accuracy on the 67 ground-truth scans of the fragment (measured: ungated
-  // 0.047 m, gated 0.055 m with 638 scans gated, 629 of them standing).
-  EXPECT_LT(off.ate_m, 0.08);
+  // Accuracy on the 67 ground-truth scans of the fragment (measured with the
+  // shipped INI: ungated 0.080 m, gated 0.055 m with 638 scans gated, 629 of them
+  // standing; with map_update_distance_m = 0.2: 0.047 / 0.055).
+  EXPECT_LT(off.ate_m, 0.11);
   EXPECT_LT(on.ate_m, off.ate_m + 0.02) << "off " << off.ate_m << " on " << on.ate_m;
 }
 
