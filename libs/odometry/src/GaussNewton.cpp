@@ -25,15 +25,21 @@ double rmsRadius(const Points2& pts) {
 }
 
 LinearSystem icpSystem(const Points2& source, const MatchTarget& target, const common::Pose2& T,
-                       double max_dist_m, double kernel_scale_m, const MatcherParams& p, bool point_to_line) {
+                       double max_dist_m, double kernel_scale_m, const MatcherParams& p, bool point_to_line,
+                       NearestMemos* memo) {
   const RobustKernel kernel{kernelFromString(p.kernel), kernel_scale_m};
   const Eigen::Matrix2d R = T.rotation();
   const Eigen::Matrix2d Rt = R.transpose();
   const Eigen::Vector2d t = T.translation();
+  if (memo && (memo->target_id != target.id() || memo->points.size() != source.size())) {
+    memo->target_id = target.id();
+    memo->points.assign(source.size(), NearestMemo{});
+  }
   LinearSystem sys;
-  for (const auto& ps : source) {
+  for (std::size_t i = 0; i < source.size(); ++i) {
+    const Eigen::Vector2d& ps = source[i];
     const Eigen::Vector2d pw = R * ps + t;  // = T * ps, one sin/cos per call
-    const auto nb = target.nearest(pw, max_dist_m);
+    const auto nb = memo ? target.nearest(pw, max_dist_m, memo->points[i]) : target.nearest(pw, max_dist_m);
     if (!nb) continue;
     const Eigen::Vector2d& q = target.points()[nb->index];
     Eigen::Matrix<double, 2, 3> J;  // body-frame residual Jacobian of r_b = R^T (T p - q)
@@ -66,6 +72,25 @@ LinearSystem icpSystem(const Points2& source, const MatchTarget& target, const c
     ++sys.pairs;
   }
   return sys;
+}
+
+NearestMemos& threadMemo(const Points2& source, const MatchTarget& target) {
+  struct Slot {
+    const Eigen::Vector2d* source_data = nullptr;
+    Eigen::Vector2d first = Eigen::Vector2d::Zero(), last = Eigen::Vector2d::Zero();
+    NearestMemos memo;
+  };
+  thread_local Slot slot;
+  const bool same = slot.memo.target_id == target.id() && slot.source_data == source.data() &&
+                    slot.memo.points.size() == source.size() &&
+                    (source.empty() || (slot.first == source.front() && slot.last == source.back()));
+  if (!same) {
+    slot.source_data = source.data();
+    if (!source.empty()) slot.first = source.front(), slot.last = source.back();
+    slot.memo.target_id = target.id();
+    slot.memo.points.assign(source.size(), NearestMemo{});
+  }
+  return slot.memo;
 }
 
 common::Pose2 keepGuessAlong(const common::Pose2& guess, const common::Pose2& T, const Eigen::Matrix3d& basis,
@@ -122,8 +147,9 @@ AlignmentQuality evaluateAlignment(const Points2& source, const MatchTarget& tar
   if (source.empty() || target.empty()) return q;
   MatcherParams plain = p;
   plain.kernel = "none";
-  const detail::LinearSystem sys =
-      detail::icpSystem(source, target, T_target_source, p.inlier_distance_m, 1.0, plain, true);
+  // The memo of the match that produced T, if any: its last iteration ran there.
+  const detail::LinearSystem sys = detail::icpSystem(source, target, T_target_source, p.inlier_distance_m, 1.0, plain,
+                                                     true, &detail::threadMemo(source, target));
   const std::size_t n_all = sys.pairs;
   q.inliers = n_all;
   q.overlap = double(n_all) / double(source.size());

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "slamnav/common/Pose2.h"
 #include "slamnav/odometry/MatchResult.h"
@@ -40,8 +41,19 @@ double rmsRadius(const Points2& pts);
 inline Eigen::Vector2d perp(const Eigen::Vector2d& p) { return {-p.y(), p.x()}; }
 
 /// A weighted point-to-line (or point-to-point when no normal) system at T.
+/// With `memo` (reset when it was for another target or source size) the
+/// nearest-neighbour searches of earlier calls are reused where they prove
+/// the answer: the same system, bit for bit.
 LinearSystem icpSystem(const Points2& source, const MatchTarget& target, const common::Pose2& T,
-                       double max_dist_m, double kernel_scale_m, const MatcherParams& p, bool point_to_line);
+                       double max_dist_m, double kernel_scale_m, const MatcherParams& p, bool point_to_line,
+                       NearestMemos* memo = nullptr);
+
+/// This thread's nearest-neighbour memo for matching `source` against
+/// `target`: the last one's when it was for the same target and source (a
+/// fine stage after a coarse one, the alignment check after the iterations),
+/// else a fresh one. Any memo of the same target gives exact answers; the
+/// source only decides whether the old entries are likely to help.
+NearestMemos& threadMemo(const Points2& source, const MatchTarget& target);
 
 struct GnOutcome {
   common::Pose2 T;

@@ -74,6 +74,18 @@ class PointGrid2D {
     return true;
   }
 
+  /// knn() for a k fixed at compile time (the same answers, a cheaper search
+  /// for the small k of the Gauss-Newton correspondence memo).
+  template <int K>
+  std::size_t knnFixed(double qx, double qy, double bound2, std::uint32_t* idx, double* d2) const {
+    KnnFixed<K> r;
+    for (int j = 0; j < K; ++j) r.d2[j] = bound2, r.idx[j] = 0;
+    visit(qx, qy, r);
+    std::size_t n = 0;
+    for (; n < std::size_t(K) && r.d2[n] < bound2; ++n) idx[n] = r.idx[n], d2[n] = r.d2[n];
+    return n;
+  }
+
   /// Up to k points with d2 < bound2, ascending by distance (equal distances
   /// in visiting order); returns how many.
   std::size_t knn(double qx, double qy, std::size_t k, double bound2, std::uint32_t* idx, double* d2) const {
@@ -104,6 +116,19 @@ class PointGrid2D {
     void add(double d, std::uint32_t i) {
       if (!(d < bound())) return;
       std::size_t j = count < k ? count++ : k - 1;
+      for (; j > 0 && d2[j - 1] > d; --j) d2[j] = d2[j - 1], idx[j] = idx[j - 1];
+      d2[j] = d, idx[j] = i;
+    }
+  };
+
+  // Knn with k fixed: unused slots hold the bound, so bound() is the last slot.
+  template <int K>
+  struct KnnFixed {
+    double d2[K];
+    std::uint32_t idx[K];
+    double bound() const { return d2[K - 1]; }
+    void add(double d, std::uint32_t i) {
+      int j = K - 1;  // d < d2[K - 1]: it enters; later equal distances stay behind
       for (; j > 0 && d2[j - 1] > d; --j) d2[j] = d2[j - 1], idx[j] = idx[j - 1];
       d2[j] = d, idx[j] = i;
     }

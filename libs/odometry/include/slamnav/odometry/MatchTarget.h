@@ -11,6 +11,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <vector>
 
 #include "slamnav/odometry/NdtGrid.h"
 #include "slamnav/odometry/Scan.h"
@@ -20,6 +21,26 @@ namespace slamnav::odometry {
 struct Neighbour {
   std::size_t index = 0;
   double distance2 = 0.0;  ///< squared distance, m^2
+};
+
+/// One source point's last nearest-neighbour search, kept so that a query from
+/// a nearby position (the next Gauss-Newton iteration) can be answered without
+/// searching: see MatchTarget::nearest(q, max_distance_m, memo). Only ever use
+/// it with the target it was filled by.
+struct NearestMemo {
+  static constexpr int kCandidates = 2;
+  enum class State : std::uint8_t { Empty, Position, Bounded };
+  double qx = 0.0, qy = 0.0;  ///< where the last search ran
+  double others_m = 0.0;      ///< Bounded: lower bound from there on every non-candidate's distance
+  std::uint32_t candidates[kCandidates] = {};  ///< Bounded: the nearest points from there, nearest first
+  std::uint8_t count = 0;                     ///< Bounded: how many
+  State state = State::Empty;                 ///< Position: only where the last search ran
+};
+
+/// One memo per source point, for the target `target_id` (MatchTarget::id()).
+struct NearestMemos {
+  std::uint64_t target_id = 0;
+  std::vector<NearestMemo> points;
 };
 
 class MatchTarget {
@@ -39,6 +60,8 @@ class MatchTarget {
   MatchTarget& operator=(const MatchTarget&) = delete;
 
   const Points2& points() const { return points_; }
+  /// Unique per constructed target (never reused): what a NearestMemo is valid for.
+  std::uint64_t id() const { return id_; }
   std::size_t size() const { return points_.size(); }
   bool empty() const { return points_.empty(); }
   /// Unit normal of point i (zero vector when it has none).
@@ -53,6 +76,15 @@ class MatchTarget {
 
   /// Nearest target point within max_distance_m.
   std::optional<Neighbour> nearest(const Eigen::Vector2d& q, double max_distance_m) const;
+  /// The same answer as nearest(q, max_distance_m), bit for bit, reusing this
+  /// source point's last search (`memo`, from any earlier call with any bound)
+  /// when it proves the answer: with the query moved by d since then, every
+  /// point but the remembered candidates is at least (bound on the others - d)
+  /// away, so the nearest candidate is the nearest point while it is closer
+  /// than that (its distance is computed as the search would). Otherwise it
+  /// searches: the first time plainly (remembering the position), then for
+  /// the nearest kCandidates + 1 points within a slightly larger bound.
+  std::optional<Neighbour> nearest(const Eigen::Vector2d& q, double max_distance_m, NearestMemo& memo) const;
   /// The NDT grid of edge cell_m (built at the first request, then cached).
   const NdtGrid& ndtGrid(double cell_m) const;
 
@@ -62,6 +94,7 @@ class MatchTarget {
   Eigen::Vector2d pointNormal(std::size_t i) const;
   Eigen::Vector2d computeLazyNormal(std::size_t i) const;
   Points2 points_;
+  std::uint64_t id_;
   double normal_radius_m_;
   int normal_neighbours_;
   mutable std::vector<Eigen::Vector2d> normals_;
