@@ -78,6 +78,43 @@ float score(const LikelihoodGrid& g, const RotatedScans& scans, int angle, int h
   return s / float(cells.size());
 }
 
+// score() of up to four offsets at once: the same sums in the same order,
+// accumulated side by side (four independent dependency chains instead of one).
+void score4(const LikelihoodGrid& g, const RotatedScans& scans, int angle, int h, const int* dx, const int* dy, int n,
+            float* out) {
+  const Eigen::Vector4i& b = scans.box[std::size_t(angle)];
+  long off[4];
+  int inside = 0;
+  for (int i = 0; i < n; ++i) {
+    if (b(0) + dx[i] >= 0 && b(1) + dy[i] >= 0 && b(2) + dx[i] < g.width() && b(3) + dy[i] < g.height()) {
+      off[i] = long(dy[i]) * long(g.width()) + long(dx[i]);
+      ++inside;
+    } else {
+      off[i] = -1;
+    }
+  }
+  if (inside < n || n < 2) {
+    for (int i = 0; i < n; ++i) out[i] = score(g, scans, angle, h, dx[i], dy[i]);
+    return;
+  }
+  for (int i = n; i < 4; ++i) off[i] = off[0];  // padding lanes, discarded
+  const float* level = g.level(h);
+  const float* l0 = level + off[0];
+  const float* l1 = level + off[1];
+  const float* l2 = level + off[2];
+  const float* l3 = level + off[3];
+  float s0 = 0.f, s1 = 0.f, s2 = 0.f, s3 = 0.f;
+  for (const long f : scans.flat[std::size_t(angle)]) {
+    s0 += l0[f];
+    s1 += l1[f];
+    s2 += l2[f];
+    s3 += l3[f];
+  }
+  const float m = float(scans.cells[std::size_t(angle)].size());
+  const float sums[4] = {s0, s1, s2, s3};
+  for (int i = 0; i < n; ++i) out[i] = sums[i] / m;
+}
+
 struct Search {
   const LikelihoodGrid& grid;
   const RotatedScans& scans;
@@ -98,15 +135,19 @@ struct Search {
       }
       const int s = 1 << (h - 1);
       Candidate kids[4];
-      std::size_t nk = 0;
+      int kdx[4], kdy[4];
+      int nk = 0;
       for (int oy : {0, s})
         for (int ox : {0, s}) {
           const int dx = c.dx + ox, dy = c.dy + oy;
           if (dx > window || dy > window) continue;
-          kids[nk++] = {c.angle, dx, dy, score(grid, scans, c.angle, h - 1, dx, dy)};
-          ++nodes;
+          kdx[nk] = dx, kdy[nk] = dy, ++nk;
         }
-      branch(kids, nk, h - 1);
+      float sc[4];
+      score4(grid, scans, c.angle, h - 1, kdx, kdy, nk, sc);
+      for (int k = 0; k < nk; ++k) kids[k] = {c.angle, kdx[k], kdy[k], sc[k]};
+      nodes += std::size_t(nk);
+      branch(kids, std::size_t(nk), h - 1);
     }
   }
 };
@@ -132,7 +173,13 @@ WideSearchResult CorrelativeMatcher::search(const Points2& source, const Likelih
   std::vector<Candidate> roots;
   for (int a = 0; a < int(scans.yaw.size()); ++a)
     for (int dy = -w; dy <= w; dy += step)
-      for (int dx = -w; dx <= w; dx += step) roots.push_back({a, dx, dy, score(grid, scans, a, top, dx, dy)});
+      for (int dx0 = -w; dx0 <= w; dx0 += 4 * step) {
+        int dxs[4], dys[4], n = 0;
+        for (int dx = dx0; dx <= w && n < 4; dx += step) dxs[n] = dx, dys[n] = dy, ++n;
+        float sc[4];
+        score4(grid, scans, a, top, dxs, dys, n, sc);
+        for (int i = 0; i < n; ++i) roots.push_back({a, dxs[i], dy, sc[i]});
+      }
   s.nodes = roots.size();
   s.branch(roots.data(), roots.size(), top);
   out.nodes = s.nodes;

@@ -35,42 +35,64 @@ LinearSystem icpSystem(const Points2& source, const MatchTarget& target, const c
     memo->target_id = target.id();
     memo->points.assign(source.size(), NearestMemo{});
   }
-  LinearSystem sys;
+  // Accumulated as scalars: Eigen's small products spill their temporaries to
+  // the stack here (store-forwarding stalls). Each sum is Eigen's own formula,
+  // term by term, (w J_ka) J_kb added in k order, so the system is the same
+  // bit for bit (checked against the Eigen expressions on random inputs).
+  double H[3][3] = {}, Hl[3][3] = {}, g[3] = {};
+  double sum2_line = 0.0, sum2_point = 0.0;
+  std::size_t pairs = 0, line_pairs = 0;
   for (std::size_t i = 0; i < source.size(); ++i) {
     const Eigen::Vector2d& ps = source[i];
     const Eigen::Vector2d pw = R * ps + t;  // = T * ps, one sin/cos per call
     const auto nb = memo ? target.nearest(pw, max_dist_m, memo->points[i]) : target.nearest(pw, max_dist_m);
     if (!nb) continue;
     const Eigen::Vector2d& q = target.points()[nb->index];
-    Eigen::Matrix<double, 2, 3> J;  // body-frame residual Jacobian of r_b = R^T (T p - q)
-    J.leftCols<2>().setIdentity();
-    J.col(2) = perp(ps);
+    // Body-frame residual Jacobian of r_b = R^T (T p - q): [I | perp(p)].
+    const double J[2][3] = {{1.0, 0.0, -ps.y()}, {0.0, 1.0, ps.x()}};
     const Eigen::Vector2d rb = Rt * (pw - q);
     const Eigen::Vector2d n_target = target.normal(nb->index);  // one (lazy) look-up
     const bool has_normal = n_target.squaredNorm() > 0.5;        // = MatchTarget::hasNormal
     if (has_normal) {
       const Eigen::Vector2d n = Rt * n_target;
-      const Eigen::RowVector3d j = n.transpose() * J;
+      double j[3];  // n^T J
+      for (int c = 0; c < 3; ++c) j[c] = n.x() * J[0][c] + n.y() * J[1][c];
       const double r = n.dot(rb);
       const double w = kernel.weight(r);
-      sys.H_line += w * j.transpose() * j;
-      sys.sum2_line += r * r;
-      ++sys.line_pairs;
+      for (int a = 0; a < 3; ++a) {
+        const double wa = w * j[a];
+        for (int c = 0; c < 3; ++c) Hl[a][c] += wa * j[c];
+      }
+      sum2_line += r * r;
+      ++line_pairs;
       if (point_to_line) {
-        sys.H += w * j.transpose() * j;
-        sys.g += w * j.transpose() * r;
+        for (int a = 0; a < 3; ++a) {
+          const double wa = w * j[a];
+          for (int c = 0; c < 3; ++c) H[a][c] += wa * j[c];
+          g[a] += wa * r;
+        }
       }
     }
     // Point-to-point for the point-to-point matcher, and for target points
     // without a normal (corners, isolated returns), which carry information too.
     if (!point_to_line || !has_normal) {
       const double w = kernel.weight(rb.norm());
-      sys.H += w * J.transpose() * J;
-      sys.g += w * J.transpose() * rb;
+      for (int a = 0; a < 3; ++a) {
+        const double w0 = w * J[0][a], w1 = w * J[1][a];
+        for (int c = 0; c < 3; ++c) H[a][c] += w0 * J[0][c] + w1 * J[1][c];
+        g[a] += w0 * rb.x() + w1 * rb.y();
+      }
     }
-    sys.sum2_point += nb->distance2;
-    ++sys.pairs;
+    sum2_point += nb->distance2;
+    ++pairs;
   }
+  LinearSystem sys;
+  for (int a = 0; a < 3; ++a) {
+    for (int c = 0; c < 3; ++c) sys.H(a, c) = H[a][c], sys.H_line(a, c) = Hl[a][c];
+    sys.g(a) = g[a];
+  }
+  sys.sum2_line = sum2_line, sys.sum2_point = sum2_point;
+  sys.pairs = pairs, sys.line_pairs = line_pairs;
   return sys;
 }
 

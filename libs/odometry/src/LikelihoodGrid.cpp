@@ -65,25 +65,26 @@ LikelihoodGrid::LikelihoodGrid(const Points2& points, double resolution_m, doubl
       for (int x = x0; x <= x1; ++x) row[x] = std::max(row[x], kr[x - c.x() + r]);
     }
   }
-  // Level h from h-1: the max of four blocks of 2^(h-1) cells, as two
-  // separable passes (along x into level h, then along y in place: row y reads
-  // row y + s, not yet overwritten; same values).
+  // Level h from h-1: the max of four blocks of 2^(h-1) cells, in one pass
+  // per level (rows y and y + s of level h-1 into row y of level h; the max is
+  // exact, so any grouping gives the same values).
   for (int h = 1; h < levels_; ++h) {
     const float* prev = data_.get() + std::size_t(h - 1) * plane_;
     float* cur = data_.get() + std::size_t(h) * plane_;
     const int s = 1 << (h - 1);
     const int n = std::max(width_ - s, 0);
-    for (int y = 0; y < height_; ++y) {
-      const float* in = prev + std::size_t(y) * W;
-      float* out = cur + std::size_t(y) * W;
-      for (int x = 0; x < n; ++x) out[x] = std::max(in[x], in[x + s]);
-      for (int x = n; x < width_; ++x) out[x] = in[x];
-    }
     const int m = std::max(height_ - s, 0);
-    for (int y = 0; y < m; ++y) {
-      float* a = cur + std::size_t(y) * W;
-      const float* b = cur + std::size_t(y + s) * W;
-      for (std::size_t x = 0; x < W; ++x) a[x] = std::max(a[x], b[x]);
+    for (int y = 0; y < height_; ++y) {
+      const float* a = prev + std::size_t(y) * W;
+      float* out = cur + std::size_t(y) * W;
+      if (y < m) {
+        const float* b = prev + std::size_t(y + s) * W;
+        for (int x = 0; x < n; ++x) out[x] = std::max(std::max(a[x], a[x + s]), std::max(b[x], b[x + s]));
+        for (int x = n; x < width_; ++x) out[x] = std::max(a[x], b[x]);
+      } else {
+        for (int x = 0; x < n; ++x) out[x] = std::max(a[x], a[x + s]);
+        for (int x = n; x < width_; ++x) out[x] = a[x];
+      }
     }
   }
 }

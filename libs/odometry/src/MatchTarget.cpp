@@ -87,7 +87,9 @@ Eigen::Vector2d MatchTarget::pointNormal(std::size_t i) const {
     idx = idx_heap.data(), d2 = d2_heap.data();
   }
   const double bound2 = std::nextafter(normal_radius_m_ * normal_radius_m_, 1e300);
-  const std::size_t n = tree_->grid.knn(points_[i].x(), points_[i].y(), k, bound2, idx, d2);
+  // The default neighbourhood (8) through the fixed-k search: the same answers, cheaper.
+  const std::size_t n = k == 8 ? tree_->grid.knnFixed<8>(points_[i].x(), points_[i].y(), bound2, idx, d2)
+                               : tree_->grid.knn(points_[i].x(), points_[i].y(), k, bound2, idx, d2);
   return pcaNormal(points_, idx, n);
 }
 
