@@ -49,8 +49,8 @@ double mapSeattle(double fine_m) {
 
 TEST(SeattleAccuracy, ShippedConfigWithinTenCentimetresAndFineStageIsWhy) {
   const double shipped = mapSeattle(-1.0);
-  EXPECT_LT(shipped, 0.06);  // measured 0.038 m
+  EXPECT_LT(shipped, 0.06);  // measured 0.036-0.038 m
   const double without = mapSeattle(0.0);
-  EXPECT_GT(without, 0.10);  // measured 0.119 m
+  EXPECT_GT(without, 0.10);  // measured 0.119-0.129 m
   std::printf("seattle ATE: shipped %.4f m, without the fine stage %.4f m\n", shipped, without);
 }
