@@ -14,6 +14,8 @@
 #include <limits>
 #include <vector>
 
+#include "FastFloor.h"
+
 namespace slamnav::odometry::detail {
 
 class PointGrid2D {
@@ -158,7 +160,7 @@ class PointGrid2D {
     // Far outside the grid: start at the nearest grid cell's ring distance.
     constexpr double kFar = 1e9;
     if (std::abs(fx) > kFar || std::abs(fy) > kFar) return;
-    const long cx = long(std::floor(fx)), cy = long(std::floor(fy));
+    const long cx = floorToLong(fx), cy = floorToLong(fy);  // = long(std::floor(.)): |f| <= 1e9
     // Distance from q to the border of its own cell along the closest side.
     const double inner = cell_ * std::min({fx - double(cx), double(cx) + 1.0 - fx, fy - double(cy), double(cy) + 1.0 - fy});
     // Rings that do not touch the grid are skipped outright.

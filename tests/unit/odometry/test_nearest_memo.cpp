@@ -121,3 +121,18 @@ TEST(NearestMemo, TargetsHaveDistinctIds) {
   const MatchTarget a(Points2{{0.0, 0.0}}), b(Points2{{0.0, 0.0}});
   EXPECT_NE(a.id(), b.id());
 }
+
+// The libm-free floor the grid queries and voxel keys use (internal header).
+#include "../../../libs/odometry/src/FastFloor.h"
+
+TEST(FastFloor, EqualsStdFloorEverywhere) {
+  using slamnav::odometry::detail::floorToLong;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> wide(-1e9, 1e9), narrow(-3.0, 3.0);
+  for (int i = 0; i < 200000; ++i)
+    for (const double v : {wide(rng), narrow(rng), std::round(narrow(rng)), std::nextafter(std::round(wide(rng)), 0.0)})
+      ASSERT_EQ(floorToLong(v), long(std::floor(v))) << v;
+  for (const double v : {0.0, -0.0, 1.0, -1.0, 0.5, -0.5, 1e-300, -1e-300, 4503599627370495.5, -4503599627370495.5,
+                         4503599627370496.0, -4503599627370497.0, 1e15 + 0.5, -1e15 - 0.5})
+    EXPECT_EQ(floorToLong(v), long(std::floor(v))) << v;
+}
