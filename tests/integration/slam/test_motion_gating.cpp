@@ -32,13 +32,15 @@ struct Mapped {
   double ate_m = 0;
 };
 
+// gate_distance_m < 0: the shipped gate.
 Mapped mapFragment(double gate_distance_m, double gate_angle_deg, bool use_wheel = true) {
   config::Loader loader(config::IniFile::load(kIni));
   const io::IngestParams ingest = io::loadIngestParams(loader);
   slam::Slam2DConfig cfg = slam::loadSlam2DConfig(loader);
-  cfg.odometry.gate_distance_m = gate_distance_m;
-  cfg.odometry.gate_angle_deg = gate_angle_deg;
-  cfg.odometry.gate_max_interval_s = 10;
+  if (gate_distance_m >= 0) {
+    cfg.odometry.gate_distance_m = gate_distance_m;
+    cfg.odometry.gate_angle_deg = gate_angle_deg;
+  }
   cfg.odometry.use_wheel_prior = use_wheel;
   slam::Slam2D slam(cfg);
   slam::WheelOdometryTracker wheel;
@@ -76,11 +78,11 @@ bool standing(const slam::ScanRecord& r) {
 
 TEST(MotionGating, StandingScansOfRealLogAreGatedAndEveryScanKeepsItsPose) {
   const Mapped off = mapFragment(0, 0);
-  const Mapped on = mapFragment(0.005, 0.25);
+  const Mapped on = mapFragment(-1, 0);  // shipped: 2 cm / 1 deg
   EXPECT_EQ(off.stats.scans_gated, 0u);
   // 648 of the 1500 scans have a zero wheel increment; a scan is gated only when
   // the one before it was still too (a single zero mid-turn is a missed update)
-  // and within gate_max_interval_s of the last registered scan.
+  // and within gate_max_interval_s (1 s) of the last registered scan.
   EXPECT_GT(on.stats.scans_gated, 500u);
   EXPECT_LT(on.stats.scans_gated, 700u);
   ASSERT_EQ(on.records.size(), kScans);
@@ -91,7 +93,7 @@ TEST(MotionGating, StandingScansOfRealLogAreGatedAndEveryScanKeepsItsPose) {
     ++gated;
     EXPECT_FALSE(r.keyframe) << "gated scan " << i << " became a keyframe";
     EXPECT_FALSE(r.registered) << i;
-    EXPECT_LT(std::hypot(r.wheel_increment.x, r.wheel_increment.y), 0.005) << i;
+    EXPECT_LT(std::hypot(r.wheel_increment.x, r.wheel_increment.y), 0.02) << i;
   }
   EXPECT_EQ(gated, on.stats.scans_gated);
   // A pose for every scan, stamped with the scan's own stamp.
@@ -107,16 +109,16 @@ TEST(MotionGating, StandingScansOfRealLogAreGatedAndEveryScanKeepsItsPose) {
     EXPECT_LT(std::abs(d.yaw), 2e-3) << i;
     ++checked;
   }
-  EXPECT_GT(checked, 450u);
+  EXPECT_GT(checked, 450u);  // 539
   // Accuracy on the 67 ground-truth scans of the fragment (measured with the
-  // shipped INI: ungated 0.080 m, gated 0.055 m with 638 scans gated, 629 of them
-  // standing; with map_update_distance_m = 0.2: 0.047 / 0.055).
+  // shipped INI: ungated 0.080 m, gated 0.081 m with 569 scans gated, 539 of them
+  // standing; 5 mm / 0.25 deg with a 10 s interval: 638 gated, 0.055 m).
   EXPECT_LT(off.ate_m, 0.11);
   EXPECT_LT(on.ate_m, off.ate_m + 0.02) << "off " << off.ate_m << " on " << on.ate_m;
 }
 
 TEST(MotionGating, WithoutWheelPriorNothingIsGated) {
-  const Mapped r = mapFragment(0.005, 0.25, /*use_wheel=*/false);
+  const Mapped r = mapFragment(-1, 0, /*use_wheel=*/false);
   EXPECT_EQ(r.stats.scans_gated, 0u);
   EXPECT_EQ(r.trajectory.size(), kScans);
 }
