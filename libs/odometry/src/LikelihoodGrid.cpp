@@ -4,7 +4,6 @@
 #include <cmath>
 #include <vector>
 
-#include "FastFloor.h"
 
 namespace slamnav::odometry {
 
@@ -91,10 +90,5 @@ LikelihoodGrid::LikelihoodGrid(const Points2& points, double resolution_m, doubl
   }
 }
 
-Eigen::Vector2i LikelihoodGrid::cellOf(const Eigen::Vector2d& p) const {
-  // int(std::floor(.)), without the libm call where it is exact.
-  const auto cell = [](double v) { return std::abs(v) < 2e9 ? int(detail::floorToLong(v)) : int(std::floor(v)); };
-  return {cell((p.x() - origin_.x()) / res_), cell((p.y() - origin_.y()) / res_)};
-}
 
 }  // namespace slamnav::odometry
