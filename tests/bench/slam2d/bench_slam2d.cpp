@@ -3,18 +3,20 @@
 // Reports ATE, the Kümmerle relations error (ACES), scans/s, peak RSS and the
 // ratios to icp-slam, and writes the table into docs/benchmarks.md.
 //
-// Each timed method runs --repeats times (default 3) back to back; the rate is
-// the best run's (least CPU) for both, the spread column gives the slowest and
-// fastest rate. Every repeat must write the same trajectory byte for byte
+// The two timed methods run alternately, each at least --repeats times (default
+// 3) and more, up to --max-repeats (10), until it has spent --min-cpu-s (5 s)
+// of CPU on the log; the rate is the best run's (least CPU) for both, the
+// spread column gives the slowest and fastest rate. Every repeat must write the same trajectory byte for byte
 // (deterministic output): if not, the bench says which and exits 2.
 //
-//   build/bin/bench_slam2d [--only NAME] [--work DIR] [--repeats N]
+//   build/bin/bench_slam2d [--only NAME] [--work DIR] [--repeats N] [--max-repeats N] [--min-cpu-s S]
 #include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/obs/CRawlog.h>
 #include <mrpt/serialization/CArchive.h>
 
 #include <algorithm>
+#include <utility>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -132,13 +134,19 @@ std::string fileBytes(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-// Runs `argv` `repeats` times in `cwd`; keeps the least-CPU run and checks that
-// every repeat wrote the same `output` file as the first one.
-void timeRepeats(Row& row, int repeats, const std::vector<std::string>& argv, const std::string& cwd,
-                 const std::string& log_prefix, const std::string& output) {
+// One timed run of `argv` in `cwd` (repeat number `i` of `row`): keeps the
+// least-CPU run and checks that it wrote the same `output` file as the first.
+struct Timed {
+  Timed(Row& r, std::vector<std::string> a, std::string c, std::string log, std::string out)
+      : row(r), argv(std::move(a)), cwd(std::move(c)), log_prefix(std::move(log)), output(std::move(out)) {}
+  Row& row;
+  std::vector<std::string> argv;
+  std::string cwd, log_prefix, output;
   std::string first;
   bool failed = false;
-  for (int i = 0; i < repeats; ++i) {
+  double cpu_total_s = 0;
+  void runOnce() {
+    const int i = row.repeats;
     fs::remove(output);
     const ChildResult r = runChild(argv, cwd, log_prefix + "." + std::to_string(i) + ".log");
     const std::string bytes = fileBytes(output);
@@ -153,11 +161,36 @@ void timeRepeats(Row& row, int repeats, const std::vector<std::string>& argv, co
     }
     row.cpu_min_s = i == 0 ? r.cpu_seconds : std::min(row.cpu_min_s, r.cpu_seconds);
     row.cpu_max_s = i == 0 ? r.cpu_seconds : std::max(row.cpu_max_s, r.cpu_seconds);
+    cpu_total_s += r.cpu_seconds;
     ++row.repeats;
   }
+};
+
+/// How many runs each timed method gets: at least `min_runs`, and more (up to
+/// `max_runs`) until it has spent `min_cpu_s` of CPU on the log, so that a
+/// sub-second log's best run is not one lucky or unlucky draw.
+struct RepeatRule {
+  int min_runs = 3;
+  int max_runs = 10;
+  double min_cpu_s = 5.0;
+  bool wantsMore(const Timed& t) const {
+    if (t.row.repeats >= max_runs) return false;
+    return t.row.repeats < min_runs || t.cpu_total_s < min_cpu_s;
+  }
+};
+
+// The methods run alternately (A B A B ...), so a change of the machine's
+// load during the log meets both alike, and equally often: a round runs every
+// method while any of them wants more (best of N favours the larger N).
+void timeAlternately(std::vector<Timed*> methods, const RepeatRule& rule) {
+  const auto wants = [&] {
+    return std::any_of(methods.begin(), methods.end(), [&](const Timed* m) { return rule.wantsMore(*m); });
+  };
+  while (wants())
+    for (Timed* m : methods) m->runOnce();
 }
 
-std::vector<Row> runDataset(const Dataset& d, const std::string& work, int repeats) {
+std::vector<Row> runDataset(const Dataset& d, const std::string& work, const RepeatRule& rule) {
   fs::create_directories(work);
   std::vector<Row> rows;
   Row odo;
@@ -170,16 +203,17 @@ std::vector<Row> runDataset(const Dataset& d, const std::string& work, int repea
   std::ofstream(work + "/icp-slam.ini") << icpSlamIni(rawlog);
   Row icp;
   icp.method = "MRPT icp-slam (LM)";
-  timeRepeats(icp, repeats, {"icp-slam", "icp-slam.ini"}, work, work + "/icp-slam",
-              work + "/icp_out/log_estimated_path.txt");
-  score(icp, icpSlamTrajectory(rawlog, work + "/icp_out/log_estimated_path.txt"), d);
-  rows.push_back(icp);
-
   Row ours;
   ours.method = "slamnav map";
-  timeRepeats(ours, repeats,
-              {SLAMNAV_EXE, "map", "--config", kSource + "/ini/slam-2d.ini", "--input", d.log, "--out", work + "/slamnav"},
-              work, work + "/slamnav", work + "/slamnav/trajectory.tum");
+  Timed t_icp{icp, {"icp-slam", "icp-slam.ini"}, work, work + "/icp-slam", work + "/icp_out/log_estimated_path.txt"};
+  Timed t_ours{ours,
+               {SLAMNAV_EXE, "map", "--config", kSource + "/ini/slam-2d.ini", "--input", d.log, "--out", work + "/slamnav"},
+               work,
+               work + "/slamnav",
+               work + "/slamnav/trajectory.tum"};
+  timeAlternately({&t_icp, &t_ours}, rule);
+  score(icp, icpSlamTrajectory(rawlog, work + "/icp_out/log_estimated_path.txt"), d);
+  rows.push_back(icp);
   score(ours, eval::readTum(work + "/slamnav/trajectory.tum"), d);
   rows.push_back(ours);
   return rows;
@@ -220,7 +254,8 @@ std::string tableRows(const Dataset& d, const std::vector<Row>& rows) {
       << (r.ate_m && icp.ate_m && *icp.ate_m > 0 ? fmt(*r.ate_m / *icp.ate_m, "%.2f") : "–") << " | " << rel
       << " | " << (timed ? fmt(rate, "%.0f") : "–") << " | " << spread << " | "
       << (timed ? fmt(r.run.seconds, "%.2f") : "–") << " | " << (timed && icp_rate > 0 ? fmt(rate / icp_rate, "%.2f") : "–")
-      << " | " << ratio_spread << " | " << (timed ? fmt(r.run.peak_rss_mib, "%.0f") : "–") << " | " << note << " |\n";
+      << " | " << ratio_spread << " | " << (timed ? std::to_string(r.repeats) : "–") << " | "
+      << (timed ? fmt(r.run.peak_rss_mib, "%.0f") : "–") << " | " << note << " |\n";
   }
   return o.str();
 }
@@ -228,14 +263,16 @@ std::string tableRows(const Dataset& d, const std::vector<Row>& rows) {
 
 int main(int argc, char** argv) {
   std::string only, work = "/tmp/slamnav-bench-slam2d";
-  int repeats = 3;
+  RepeatRule rule;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
-      std::cout << "bench_slam2d [--only NAME] [--work DIR] [--repeats N]\n"
+      std::cout << "bench_slam2d [--only NAME] [--work DIR] [--repeats N] [--max-repeats N] [--min-cpu-s S]\n"
                    "  --only NAME   only the logs whose name contains NAME (docs/benchmarks.md is then left alone)\n"
                    "  --work DIR    scratch folder (default /tmp/slamnav-bench-slam2d)\n"
-                   "  --repeats N   timed runs per method and log, best CPU reported (default 3)\n";
+                   "  --repeats N   at least N timed runs per method and log, best CPU reported (default 3)\n"
+                   "  --max-repeats N  at most N runs (default 10) ...\n"
+                   "  --min-cpu-s S    ... while a method has spent less than S CPU seconds on the log (default 5)\n";
       return 0;
     }
     if (i + 1 >= argc) {
@@ -245,10 +282,18 @@ int main(int argc, char** argv) {
     const std::string v = argv[++i];
     if (a == "--only") only = v;
     else if (a == "--work") work = v;
-    else if (a == "--repeats") {
-      repeats = std::atoi(v.c_str());
-      if (repeats < 1) {
-        std::cerr << "bench_slam2d: --repeats must be >= 1, got '" << v << "'\n";
+    else if (a == "--repeats" || a == "--max-repeats") {
+      const int n = std::atoi(v.c_str());
+      if (n < 1) {
+        std::cerr << "bench_slam2d: " << a << " must be >= 1, got '" << v << "'\n";
+        return 1;
+      }
+      (a == "--repeats" ? rule.min_runs : rule.max_runs) = n;
+    } else if (a == "--min-cpu-s") {
+      char* end = nullptr;
+      rule.min_cpu_s = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !(rule.min_cpu_s >= 0)) {
+        std::cerr << "bench_slam2d: --min-cpu-s must be a number >= 0, got '" << v << "'\n";
         return 1;
       }
     } else {
@@ -259,20 +304,21 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   std::ostringstream table;
   table << "## 2D SLAM: slamnav map vs MRPT icp-slam\n\n"
-        << "Reproduce: `build/bin/bench_slam2d` (after `bash .ci/setup.sh`; about 3 min on the idle 2-core machine, 5.5 min at load 6). "
+        << "Reproduce: `build/bin/bench_slam2d` (after `bash .ci/setup.sh`; about 3.7 min on the idle 2-core machine). "
            "Same default `ini/slam-2d.ini` for "
            "every log; icp-slam runs `icp-slam_demo_LM.ini` on `slamnav convert`'s rawlog of the same log. ATE: RMSE "
            "after planar alignment over every ground-truth stamp; relations: Kümmerle et al. 2009 metric (ACES). "
            "Ratios are to icp-slam (ATE: lower is better; rate: higher is better). scans/s is per CPU second of the "
            "process (user + system): the 2-core machine is shared, so wall "
-           "time, also given, depends on the neighbours' load. icp-slam and slamnav map each run "
-        << repeats
-        << " times back to back on every log: scans/s, wall s and rate / icp-slam are the best run's (least CPU) "
+           "time, also given, depends on the neighbours' load. icp-slam and slamnav map run alternately and equally often on every log, "
+        << rule.min_runs << " times or more: until each has spent " << rule.min_cpu_s << " s of CPU on the log, at most "
+        << rule.max_runs
+        << " runs (`runs` column; a sub-second log's best run is then not one lucky draw): scans/s, wall s and rate / icp-slam are the best run's (least CPU) "
            "for both; the spreads give slowest–fastest scans/s and the ratio's range from our slowest against "
            "icp-slam's fastest to the reverse. Every repeat wrote the same trajectory byte for byte (the bench "
            "checks it and fails otherwise).\n\n"
         << "| log | method | scans | ATE m | ATE / icp-slam | relations (trans / rot) | scans/s | scans/s spread | wall s | "
-           "rate / icp-slam | ratio spread | peak RSS MiB | note |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+           "rate / icp-slam | ratio spread | runs | peak RSS MiB | note |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   bool deterministic = true;
   for (const Dataset& d : datasets()) {
     if (!only.empty() && d.name.find(only) == std::string::npos) continue;
@@ -280,7 +326,7 @@ int main(int argc, char** argv) {
     std::string dir = d.name;
     for (auto& ch : dir)
       if (ch == '/') ch = '_';
-    const auto rows = runDataset(d, work + "/" + dir, repeats);
+    const auto rows = runDataset(d, work + "/" + dir, rule);
     for (const Row& r : rows)
       if (!r.nondeterministic.empty()) {
         deterministic = false;
