@@ -6,19 +6,16 @@
 // (on this dense graph only a little worse: 0.079 vs 0.0756 m).
 #include <gtest/gtest.h>
 
-#include <mrpt/obs/CObservation2DRangeScan.h>
-
 #include <cmath>
 #include <cstdio>
 
 #include "slamnav/config/Loader.h"
 #include "slamnav/eval/AbsoluteTrajectoryError.h"
 #include "slamnav/eval/TumFile.h"
-#include "slamnav/io/MeasurementStream.h"
-#include "slamnav/odometry/ScanConversion.h"
 #include "slamnav/slam/LoopConsistency.h"
 #include "slamnav/slam/Slam2D.h"
-#include "slamnav/slam/WheelOdometryTracker.h"
+
+#include "FeedLog.h"
 
 namespace {
 using namespace slamnav;
@@ -40,19 +37,8 @@ Mapped mapWithWrongLoop(double max_chi2, std::size_t inject_at, const common::Po
   slam::Slam2DConfig cfg = slam::loadSlam2DConfig(loader);
   cfg.graph.loop_max_chi2 = max_chi2;
   slam::Slam2D slam(cfg);
-  slam::WheelOdometryTracker wheel;
-  io::MeasurementStream stream(kShared + "/carmen/intel.log.gz", ingest);
-  std::size_t scans = 0;
   std::vector<std::size_t> injected;
-  while (auto m = stream.next()) {
-    if (m->kind == io::SensorKind::WheelOdometry && m->odometry) wheel.addOdometry(m->stamp_s, *m->odometry);
-    if (m->kind != io::SensorKind::Scan2D) continue;
-    auto obs = std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(m->obs);
-    if (!obs) continue;
-    odometry::PolarScan polar = odometry::toPolarScan(*obs);
-    polar.stamp_s = m->stamp_s;
-    slam.addScan(polar, wheel.atScan(m->stamp_s, m->odometry));
-    ++scans;
+  slam::test::feedLog(kShared + "/carmen/intel.log.gz", ingest, slam, [&](std::size_t scans, double) {
     if (scans == inject_at || (every > 0 && scans > inject_at && (scans - inject_at) % every == 0)) {
       const auto& loops = slam.loops();
       for (std::size_t i = loops.size(); i-- > 0;)
@@ -64,7 +50,8 @@ Mapped mapWithWrongLoop(double max_chi2, std::size_t inject_at, const common::Po
           break;
         }
     }
-  }
+    return true;
+  });
   slam.finish();
   Mapped out;
   EXPECT_FALSE(injected.empty()) << "no accepted loop to copy by scan " << inject_at;

@@ -6,17 +6,14 @@
 // stays within the ground-truth bound of the ungated run.
 #include <gtest/gtest.h>
 
-#include <mrpt/obs/CObservation2DRangeScan.h>
-
 #include <cmath>
 
 #include "slamnav/config/Loader.h"
 #include "slamnav/eval/AbsoluteTrajectoryError.h"
 #include "slamnav/eval/TumFile.h"
-#include "slamnav/io/MeasurementStream.h"
-#include "slamnav/odometry/ScanConversion.h"
 #include "slamnav/slam/Slam2D.h"
-#include "slamnav/slam/WheelOdometryTracker.h"
+
+#include "FeedLog.h"
 
 namespace {
 using namespace slamnav;
@@ -43,20 +40,11 @@ Mapped mapFragment(double gate_distance_m, double gate_angle_deg, bool use_wheel
   }
   cfg.odometry.use_wheel_prior = use_wheel;
   slam::Slam2D slam(cfg);
-  slam::WheelOdometryTracker wheel;
-  io::MeasurementStream stream(kShared + "/radish/aces.clf.gz", ingest);
   Mapped run;
-  while (auto m = stream.next()) {
-    if (m->kind == io::SensorKind::WheelOdometry && m->odometry) wheel.addOdometry(m->stamp_s, *m->odometry);
-    if (m->kind != io::SensorKind::Scan2D) continue;
-    auto obs = std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(m->obs);
-    if (!obs) continue;
-    odometry::PolarScan polar = odometry::toPolarScan(*obs);
-    polar.stamp_s = m->stamp_s;
-    slam.addScan(polar, wheel.atScan(m->stamp_s, m->odometry));
-    run.input_stamps.push_back(m->stamp_s);
-    if (run.input_stamps.size() == kScans) break;
-  }
+  slam::test::feedLog(kShared + "/radish/aces.clf.gz", ingest, slam, [&](std::size_t n, double stamp_s) {
+    run.input_stamps.push_back(stamp_s);
+    return n < kScans;
+  });
   slam.finish();
   run.trajectory = slam.trajectory();
   run.records = slam.scanRecords();

@@ -5,17 +5,14 @@
 // the coarse-to-fine pairing ([matcher] fine_correspondence_m) keeps the heading.
 #include <gtest/gtest.h>
 
-#include <mrpt/obs/CObservation2DRangeScan.h>
-
 #include <cstdio>
 
 #include "slamnav/config/Loader.h"
 #include "slamnav/eval/AbsoluteTrajectoryError.h"
 #include "slamnav/eval/TumFile.h"
-#include "slamnav/io/MeasurementStream.h"
-#include "slamnav/odometry/ScanConversion.h"
 #include "slamnav/slam/Slam2D.h"
-#include "slamnav/slam/WheelOdometryTracker.h"
+
+#include "FeedLog.h"
 
 namespace {
 using namespace slamnav;
@@ -29,17 +26,7 @@ double mapSeattle(double fine_m) {
   slam::Slam2DConfig cfg = slam::loadSlam2DConfig(loader);
   if (fine_m >= 0) cfg.matcher.fine_correspondence_m = fine_m;
   slam::Slam2D slam(cfg);
-  slam::WheelOdometryTracker wheel;
-  io::MeasurementStream stream(kShared + "/carmen/seattle.log.gz", ingest);
-  while (auto m = stream.next()) {
-    if (m->kind == io::SensorKind::WheelOdometry && m->odometry) wheel.addOdometry(m->stamp_s, *m->odometry);
-    if (m->kind != io::SensorKind::Scan2D) continue;
-    auto obs = std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(m->obs);
-    if (!obs) continue;
-    odometry::PolarScan polar = odometry::toPolarScan(*obs);
-    polar.stamp_s = m->stamp_s;
-    slam.addScan(polar, wheel.atScan(m->stamp_s, m->odometry));
-  }
+  slam::test::feedLog(kShared + "/carmen/seattle.log.gz", ingest, slam);
   slam.finish();
   eval::Trajectory est;
   for (const auto& p : slam.trajectory()) est.appendPlanar(p.stamp_s, p.pose);
