@@ -4,7 +4,6 @@
 #include <cmath>
 #include <vector>
 
-
 namespace slamnav::odometry {
 
 LikelihoodGrid::LikelihoodGrid(const Points2& points, double resolution_m, double sigma_m, double margin_m,
@@ -89,6 +88,5 @@ LikelihoodGrid::LikelihoodGrid(const Points2& points, double resolution_m, doubl
     }
   }
 }
-
 
 }  // namespace slamnav::odometry

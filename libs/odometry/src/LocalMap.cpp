@@ -4,17 +4,9 @@
 #include <cmath>
 #include <cstdint>
 
-#include "FastFloor.h"
+#include "slamnav/odometry/FastFloor.h"
 
 namespace slamnav::odometry {
-
-namespace {
-// static_cast<int32_t>(std::floor(v)), without the libm call where it is exact.
-std::int32_t voxelIndex(double v) {
-  if (std::abs(v) < 2e9) return static_cast<std::int32_t>(detail::floorToLong(v));
-  return static_cast<std::int32_t>(std::floor(v));
-}
-}  // namespace
 
 void LocalMap::insert(const Points2& points_base, const common::Pose2& T_odom_base) {
   Scan s{T_odom_base, {}, {}};
@@ -64,7 +56,7 @@ std::shared_ptr<const MatchTarget> LocalMap::merge(const Eigen::Vector2d& centre
     for (std::size_t i = 0; i < sc.points_odom.size(); ++i) {
       const Eigen::Vector2d& p = sc.points_odom[i];
       if ((p - centre).squaredNorm() > limits_.radius_m * limits_.radius_m) continue;
-      const auto ix = voxelIndex(p.x() * inv), iy = voxelIndex(p.y() * inv);
+      const std::int32_t ix = detail::floorToInt(p.x() * inv), iy = detail::floorToInt(p.y() * inv);
       if (!insert((std::uint64_t(std::uint32_t(ix)) << 32) | std::uint32_t(iy))) continue;
       pts.push_back(p);
       normals.push_back(sc.normals_odom[i]);

@@ -14,7 +14,7 @@
 #include <limits>
 #include <vector>
 
-#include "FastFloor.h"
+#include "slamnav/odometry/FastFloor.h"
 
 namespace slamnav::odometry::detail {
 

@@ -122,8 +122,8 @@ TEST(NearestMemo, TargetsHaveDistinctIds) {
   EXPECT_NE(a.id(), b.id());
 }
 
-// The libm-free floor the grid queries and voxel keys use (internal header).
-#include "../../../libs/odometry/src/FastFloor.h"
+// The libm-free floor the grid queries, voxel keys and likelihood cells use.
+#include "slamnav/odometry/FastFloor.h"
 
 TEST(FastFloor, EqualsStdFloorEverywhere) {
   using slamnav::odometry::detail::floorToLong;
@@ -132,6 +132,10 @@ TEST(FastFloor, EqualsStdFloorEverywhere) {
   for (int i = 0; i < 200000; ++i)
     for (const double v : {wide(rng), narrow(rng), std::round(narrow(rng)), std::nextafter(std::round(wide(rng)), 0.0)})
       ASSERT_EQ(floorToLong(v), long(std::floor(v))) << v;
+  for (int i = 0; i < 1000; ++i) {
+    const double v = wide(rng);
+    ASSERT_EQ(slamnav::odometry::detail::floorToInt(v), int(std::floor(v))) << v;
+  }
   for (const double v : {0.0, -0.0, 1.0, -1.0, 0.5, -0.5, 1e-300, -1e-300, 4503599627370495.5, -4503599627370495.5,
                          4503599627370496.0, -4503599627370497.0, 1e15 + 0.5, -1e15 - 0.5})
     EXPECT_EQ(floorToLong(v), long(std::floor(v))) << v;

@@ -5,9 +5,9 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <cmath>
 #include <memory>
 
+#include "slamnav/odometry/FastFloor.h"
 #include "slamnav/odometry/Scan.h"
 
 namespace slamnav::odometry {
@@ -23,7 +23,7 @@ class LikelihoodGrid {
   /// Cell of a target-frame point (may lie outside the grid). Inline: the
   /// correlative search asks it for every point at every yaw.
   Eigen::Vector2i cellOf(const Eigen::Vector2d& p) const {
-    return {floorCell((p.x() - origin_.x()) / res_), floorCell((p.y() - origin_.y()) / res_)};
+    return {detail::floorToInt((p.x() - origin_.x()) / res_), detail::floorToInt((p.y() - origin_.y()) / res_)};
   }
   /// Value at level h for cell (ix, iy); 0 outside.
   float at(int h, int ix, int iy) const {
@@ -36,12 +36,6 @@ class LikelihoodGrid {
   int height() const { return height_; }
 
  private:
-  /// int(std::floor(v)) without the libm call where that is exact (|v| < 2e9).
-  static int floorCell(double v) {
-    if (!(std::abs(v) < 2e9)) return int(std::floor(v));
-    const long t = long(v);
-    return int(double(t) > v ? t - 1 : t);
-  }
   double res_;
   Eigen::Vector2d origin_;
   int width_ = 0, height_ = 0, levels_ = 0;
