@@ -87,7 +87,6 @@ ScanOutcome Slam2D::addScan(const odometry::PolarScan& scan, const std::optional
     scan_is_keyframe_.push_back(out.keyframe ? 1 : (odo.standing ? 2 : 0));
     const std::size_t i = scan_reference_.size();
     scan_reference_.push_back(odo.standing && i > 0 ? scan_reference_[i - 1] : i);
-    scan_odom_.push_back(odo.T_odom_base);
   }
   ++stats_.scans;
   return out;
@@ -226,7 +225,8 @@ void Slam2D::finish() {
     // A standing scan keeps its front-end offset from the registered scan before it.
     for (std::size_t i = 0; i < poses.size(); ++i)
       if (scan_is_keyframe_[i] == 2 && scan_reference_[i] != i)
-        poses[i] = poses[scan_reference_[i]] * common::between(scan_odom_[scan_reference_[i]], scan_odom_[i]);
+        poses[i] = poses[scan_reference_[i]] *
+                   common::between(scan_records_[scan_reference_[i]].T_odom_base, scan_records_[i].T_odom_base);
     for (std::size_t i = 0; i < poses.size(); ++i) refined_[i].pose = poses[i];
     stats_.scans_refined = r.refined;
   }

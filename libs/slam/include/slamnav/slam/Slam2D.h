@@ -100,7 +100,6 @@ class Slam2D {
   std::vector<std::size_t> scan_keyframe_;      ///< keyframe whose submap refines each scan
   std::vector<char> scan_is_keyframe_;          ///< keyframe scans keep their graph pose (2: standing, follows its reference)
   std::vector<std::size_t> scan_reference_;     ///< standing scans: the last registered scan before them (else itself)
-  std::vector<common::Pose2> scan_odom_;        ///< front-end pose of every scan
   std::vector<StampedPose2> refined_;           ///< set by finish() when refinement is on
   std::optional<common::Pose2> last_wheel_, last_pose_;
   double last_stamp_s_ = 0, path_m_ = 0;
