@@ -162,12 +162,13 @@ LikelihoodGrid CorrelativeMatcher::gridFor(const Points2& target_points) const {
 }
 
 WideSearchResult CorrelativeMatcher::search(const Points2& source, const LikelihoodGrid& grid,
-                                            const common::Pose2& guess) const {
+                                            const common::Pose2& guess, double linear_window_m) const {
   WideSearchResult out;
   out.T_target_source = guess;
   if (source.empty()) return out;
   const RotatedScans scans = rotate(source, grid, guess, params_);
-  const int w = int(std::ceil(params_.linear_window_m / grid.resolution()));
+  const double window_m = linear_window_m > 0 ? linear_window_m : params_.linear_window_m;
+  const int w = int(std::ceil(window_m / grid.resolution()));
   const int top = grid.levels() - 1, step = 1 << top;
   Search s{grid, scans, w, Candidate{0, 0, 0, float(params_.min_score)}};
   std::vector<Candidate> roots;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 
 #include "slamnav/odometry/CorrelativeMatcher.h"
 #include "slamnav/odometry/MatchTarget.h"
@@ -99,17 +98,11 @@ LoopDecision verifyLoop(const Points2& current, Submap& submap, const Pose2& T_m
     if (best.accepted || !wide) return best;
   }
   if (!wide) return best;
-  // The window grows with the uncertainty (a copy of the matcher: the submap's grid
-  // stays the one of the configured window; shifted points beyond it score 0).
-  std::optional<odometry::CorrelativeMatcher> grown;
+  // The window grows with the uncertainty (the submap's grid stays the one of
+  // the configured window; shifted points beyond it score 0).
   const double window_m = std::min(p.wide_search_max_window_m, p.wide_search_sigma_windows * sigma_m);
-  if (window_m > wide->params().linear_window_m) {
-    odometry::WideSearchParams w = wide->params();
-    w.linear_window_m = window_m;
-    grown.emplace(w, odometry::MatcherParams{});
-  }
-  const odometry::WideSearchResult found =
-      (grown ? *grown : *wide).search(current, submap.gridFor(*wide), guess);
+  const odometry::WideSearchResult found = wide->search(current, submap.gridFor(*wide), guess,
+                                                        std::max(window_m, wide->params().linear_window_m));
   if (!found.found) {
     if (!direct.success()) best.reason = "wide search found no pose";
     return best;

@@ -54,7 +54,10 @@ class CorrelativeMatcher {
   CorrelativeMatcher(const WideSearchParams& params, const MatcherParams& refine);
 
   /// Branch-and-bound search only, on a prebuilt grid of the target.
-  WideSearchResult search(const Points2& source, const LikelihoodGrid& grid, const common::Pose2& guess) const;
+  /// `linear_window_m` > 0 searches +- that instead of the configured window
+  /// (the grid's margin stays the configured one's: shifted points beyond it score 0).
+  WideSearchResult search(const Points2& source, const LikelihoodGrid& grid, const common::Pose2& guess,
+                          double linear_window_m = 0.0) const;
   /// Grid of `target`, search, then ICP from the best pose.
   WideMatchResult match(const Points2& source, const MatchTarget& target, const common::Pose2& guess) const;
   LikelihoodGrid gridFor(const Points2& target_points) const;
